@@ -1,0 +1,1 @@
+//! skewwind — a theory auditor for the skew-wind buffeting of long-span bridges.
