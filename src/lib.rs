@@ -1,1 +1,27 @@
 //! skewwind — a theory auditor for the skew-wind buffeting of long-span bridges.
+//!
+//! Skew-wind buffeting theory is a stack of coordinate transforms, non-linear force
+//! definitions and hand-linearised closed forms. skewwind codes every equation twice —
+//! the full non-linear definition, generic over the scalar so forward-mode dual numbers
+//! differentiate it exactly, and the source's printed closed form — and audits one
+//! against the other over the whole (β, θ) domain.
+//!
+//! * [`frames`] — rotations, transformation matrices, wind angles (eqs 43–60, 75–76).
+//! * [`coefficients`] — coefficient models $C_{Ls}(\beta,\theta)$ (eqs 73, 77, 84–87, 214).
+//! * [`formulation`] — one module per theory; [`formulation::costa3d`] (eqs 73–90).
+//! * [`audit`] — checks, the registry, sampling and reports.
+//! * [`golden`] — the reviewed tables pinned in `golden/`.
+//!
+//! Sources: Costa's PhD thesis (equation numbers refer to it unless stated), Xu & Zhu's
+//! Tsing Ma paper, a consultancy's model for the Bjørnafjord crossing.
+
+pub mod audit;
+pub mod cli;
+pub mod coefficients;
+pub mod error;
+pub mod formulation;
+pub mod frames;
+pub mod golden;
+pub mod scalar;
+
+pub use error::{Error, Result};

@@ -1,0 +1,186 @@
+//! The `skewwind` command line: parse, call the library, format.
+//!
+//! Library code returns [`crate::Error`]; this layer adds usage errors and decides the
+//! exit status. Angles are degrees here and radians everywhere inside.
+
+use crate::audit::{self, report, SampleSet};
+use crate::coefficients::{self, COMPONENTS};
+use crate::formulation::{costa3d, Section, Setting, DEFAULT_B, DEFAULT_RHO};
+use crate::frames::MeanWind;
+use clap::{Parser, Subcommand, ValueEnum};
+use serde_json::{json, Value};
+
+/// skewwind — a theory auditor for skew-wind buffeting of long-span bridges.
+#[derive(Debug, Parser)]
+#[command(name = "skewwind", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Human-readable text.
+    Text,
+    /// JSON.
+    Json,
+    /// Markdown (book pages).
+    Md,
+}
+
+/// The sub-commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run every audit check and print a table; fails (exit 1) if any check fails.
+    #[command(allow_negative_numbers = true)]
+    Audit {
+        /// Seed of the sample set.
+        #[arg(long, default_value_t = audit::sample::DEFAULT_SEED)]
+        seed: u64,
+        /// Number of random points after the special ones.
+        #[arg(long, default_value_t = audit::sample::DEFAULT_POINTS)]
+        points: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Print the coefficients and buffeting matrices at one mean wind as JSON.
+    #[command(allow_negative_numbers = true)]
+    Matrices {
+        /// Local mean yaw β [deg]; wrapped into ]−180°, 180°].
+        #[arg(long)]
+        beta: f64,
+        /// Local mean inclination θ [deg], in ]−90°, 90°[.
+        #[arg(long)]
+        theta: f64,
+        /// Mean wind speed U [m/s].
+        #[arg(long)]
+        u: f64,
+        /// Coefficient file (JSON) or built-in model name (`example`).
+        #[arg(long)]
+        coefficients: String,
+        /// Air density ρ [kg/m³].
+        #[arg(long, default_value_t = DEFAULT_RHO)]
+        rho: f64,
+        /// Section width B [m].
+        #[arg(long, default_value_t = DEFAULT_B)]
+        b: f64,
+        /// Output format (JSON only, for now).
+        #[arg(long, value_enum, default_value_t = Format::Json)]
+        format: Format,
+    },
+    /// Regenerate a golden table (the same text the golden tests pin).
+    Table {
+        /// Which table.
+        #[arg(value_enum)]
+        table: Table,
+        /// Coefficient file or built-in model name.
+        #[arg(long, default_value = "example")]
+        coefficients: String,
+    },
+}
+
+/// Golden tables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Table {
+    /// A_b,Gw on the β × θ grid (golden/costa3d_a_b_gw.snap).
+    ABGw,
+}
+
+/// A command's printed output and whether it succeeded.
+#[derive(Debug)]
+pub struct Outcome {
+    /// What to print on stdout.
+    pub output: String,
+    /// Exit status 0 when true.
+    pub success: bool,
+}
+
+fn mat_rows(m: &[f64], rows: usize, cols: usize) -> Value {
+    Value::Array(
+        (0..rows)
+            .map(|r| Value::Array((0..cols).map(|c| json!(m[c * rows + r])).collect()))
+            .collect(),
+    )
+}
+
+/// Run a parsed command.
+pub fn run(cli: Cli) -> crate::Result<Outcome> {
+    match cli.command {
+        Command::Audit {
+            seed,
+            points,
+            format,
+        } => {
+            let set = SampleSet::new(seed, points)?;
+            let results = audit::run_all(&set.samples);
+            let output = match format {
+                Format::Text => report::text(&results, seed),
+                Format::Json => format!("{:#}\n", report::json(&results, seed)),
+                Format::Md => report::markdown(&results, seed),
+            };
+            Ok(Outcome {
+                output,
+                success: report::all_passed(&results),
+            })
+        }
+        Command::Matrices {
+            beta,
+            theta,
+            u,
+            coefficients: spec,
+            rho,
+            b,
+            format,
+        } => {
+            if format != Format::Json {
+                return Err(crate::Error::Invalid(
+                    "matrices supports --format json only".into(),
+                ));
+            }
+            let wind = MeanWind::from_degrees(beta, theta, u)?;
+            let section = Section::new(rho, b)?;
+            let model = coefficients::load(&spec)?;
+            let st = Setting {
+                wind,
+                section,
+                model: model.as_ref(),
+            };
+            let jet = model.jet(wind.beta(), wind.theta())?;
+            let a_j = costa3d::a_b_gw_jacobian(&st)?;
+            let a_p = costa3d::a_b_gw_printed(&st)?;
+            let v = json!({
+                "beta_deg": wind.beta().to_degrees(),
+                "theta_deg": wind.theta().to_degrees(),
+                "U": wind.u(),
+                "rho": rho,
+                "B": b,
+                "components": COMPONENTS,
+                "C_Ls": jet.c.as_slice(),
+                "C_Ls_dbeta": jet.d_beta.as_slice(),
+                "C_Ls_dtheta": jet.d_theta.as_slice(),
+                "A_b_Gw_jacobian": mat_rows(a_j.as_slice(), 6, 3),
+                "A_b_Gw_closed_form": mat_rows(a_p.as_slice(), 6, 3),
+            });
+            Ok(Outcome {
+                output: format!("{v:#}\n"),
+                success: true,
+            })
+        }
+        Command::Table {
+            table,
+            coefficients: spec,
+        } => {
+            let model = coefficients::load(&spec)?;
+            let output = match table {
+                Table::ABGw => crate::golden::a_b_gw_table(model.as_ref(), Section::default())?,
+            };
+            Ok(Outcome {
+                output,
+                success: true,
+            })
+        }
+    }
+}

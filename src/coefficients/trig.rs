@@ -1,0 +1,71 @@
+//! Random smooth coefficient models for the property tests.
+//!
+//! $$C_k(\beta,\theta) = \sum_{m=0}^{M}\sum_{n=0}^{N}
+//! \left(a_{kmn}\cos m\beta + b_{kmn}\sin m\beta\right)\theta^n ,$$
+//! periodic in β, so nothing jumps at ±180°, with random coefficients drawn from a seed
+//! and scaled like a bridge deck's (drag of order 1, lift slope of order 3/rad).
+
+use super::CoefficientModel;
+use crate::error::Result;
+use crate::scalar::{c, Real};
+use nalgebra::Vector6;
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+
+/// Highest harmonic in β.
+pub const M: usize = 3;
+/// Highest power of θ.
+pub const N: usize = 3;
+
+/// A trigonometric-in-β, polynomial-in-θ model with random coefficients.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrigModel {
+    seed: u64,
+    a: [[[f64; N + 1]; M + 1]; 6],
+    b: [[[f64; N + 1]; M + 1]; 6],
+}
+
+impl TrigModel {
+    /// The model drawn from `seed` (deterministic across platforms).
+    pub fn random(seed: u64) -> Self {
+        let mut rng = SmallRng::seed_from_u64(seed);
+        let scale = [0.1, 1.0, 1.0, 0.3, 0.1, 0.1];
+        let mut a = [[[0.0; N + 1]; M + 1]; 6];
+        let mut b = a;
+        for k in 0..6 {
+            for m in 0..=M {
+                for n in 0..=N {
+                    let s = scale[k] * if n == 1 { 3.0 } else { 1.0 } / (1.0 + m as f64 + n as f64);
+                    a[k][m][n] = s * rng.random_range(-1.0..1.0);
+                    b[k][m][n] = if m == 0 {
+                        0.0
+                    } else {
+                        s * rng.random_range(-1.0..1.0)
+                    };
+                }
+            }
+        }
+        Self { seed, a, b }
+    }
+}
+
+impl CoefficientModel for TrigModel {
+    fn name(&self) -> String {
+        format!("trig(seed={})", self.seed)
+    }
+    fn c_ls<D: Real>(&self, beta: D, theta: D) -> Result<Vector6<D>> {
+        let mut out = Vector6::from_element(c::<D>(0.0));
+        for m in 0..=M {
+            let mb = beta * (m as f64);
+            let (s, co) = (mb.sin(), mb.cos());
+            let mut tp = c::<D>(1.0);
+            for n in 0..=N {
+                for k in 0..6 {
+                    out[k] += (co * self.a[k][m][n] + s * self.b[k][m][n]) * tp;
+                }
+                tp *= theta;
+            }
+        }
+        Ok(out)
+    }
+}

@@ -1,0 +1,276 @@
+//! Audit checks of Costa's 3D turbulence buffeting (eqs 73–90).
+//!
+//! Each check differentiates a non-linear definition exactly (forward-mode AD at zero
+//! turbulence) and compares it with the printed linear form — value and Jacobian.
+
+use super::*;
+use crate::audit::{log_log_slope, rel_err, Check, Measure, Measured, Sample};
+use crate::coefficients::{c_gw, ls_derivatives_eq86_87};
+use crate::error::Result;
+use nalgebra::{SMatrix, SVector, Vector2};
+
+const TOL: f64 = 1e-10;
+
+/// Value and Jacobian at a = 0 of a map of the turbulence, flattened row-major as
+/// `[value, ∂/∂u, ∂/∂v, ∂/∂w]` per output.
+fn value_and_jacobian<const M: usize>(
+    f: impl Fn(&SVector<DualSVec64<3>, 3>) -> Result<SVector<DualSVec64<3>, M>>,
+) -> Result<Vec<f64>> {
+    let (v, j) = jacobian::<3, M, _>(|a| f(&a), &SVector::<f64, 3>::zeros())?;
+    let mut out = Vec::with_capacity(4 * M);
+    for r in 0..M {
+        out.push(v[r]);
+        out.extend((0..3).map(|k| j[(r, k)]));
+    }
+    Ok(out)
+}
+
+fn compare<const M: usize>(
+    exact: impl Fn(&SVector<DualSVec64<3>, 3>) -> Result<SVector<DualSVec64<3>, M>>,
+    printed: impl Fn(&SVector<DualSVec64<3>, 3>) -> Result<SVector<DualSVec64<3>, M>>,
+) -> Result<Option<Measured>> {
+    let e = value_and_jacobian(exact)?;
+    let p = value_and_jacobian(printed)?;
+    Ok(Some(Measured::printed(rel_err(&p, &e))))
+}
+
+fn flat9<D: Real>(m: &Matrix3<D>) -> SVector<D, 9> {
+    SVector::<D, 9>::from_fn(|k, _| m[(k / 3, k % 3)])
+}
+
+fn check_beta(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    compare::<1>(
+        |a| Ok(SVector::<_, 1>::new(instantaneous_angles(&st, a)?.beta)),
+        |a| Ok(SVector::<_, 1>::new(beta_linear(&st, a))),
+    )
+}
+
+fn check_theta(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    compare::<1>(
+        |a| Ok(SVector::<_, 1>::new(instantaneous_angles(&st, a)?.theta)),
+        |a| Ok(SVector::<_, 1>::new(theta_linear(&st, a))),
+    )
+}
+
+fn check_t_gw_lw(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    compare::<9>(
+        |a| Ok(flat9(&t_gw_lw_exact(&st, a)?)),
+        |a| Ok(flat9(&t_gw_lw_linear(&st, a))),
+    )
+}
+
+fn check_u2(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    compare::<1>(
+        |a| Ok(SVector::<_, 1>::new(u2_exact(&st, a))),
+        |a| Ok(SVector::<_, 1>::new(u2_linear(&st, a))),
+    )
+}
+
+fn check_c_lw(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    compare::<6>(|a| c_lw_exact(&st, a), |a| c_lw_linear(&st, a))
+}
+
+/// AD of $C_{Gw}(\beta,\theta) = T_{GwLs}C_{Ls}$ as a function of the mean angles.
+fn gw_jet_by_ad(s: &Sample) -> Result<Jet> {
+    let (b, t) = (s.wind.beta(), s.wind.theta());
+    let (v, j) = jacobian::<2, 6, _>(|x| c_gw(s.model.as_ref(), x[0], x[1]), &Vector2::new(b, t))?;
+    Ok(Jet {
+        c: v,
+        d_beta: j.column(0).into(),
+        d_theta: j.column(1).into(),
+    })
+}
+
+fn jet_flat(j: &Jet) -> Vec<f64> {
+    j.c.iter()
+        .chain(j.d_beta.iter())
+        .chain(j.d_theta.iter())
+        .copied()
+        .collect()
+}
+
+fn check_eq86_87(s: &Sample) -> Result<Option<Measured>> {
+    let (b, t) = (s.wind.beta(), s.wind.theta());
+    let printed = ls_derivatives_eq86_87(b, t, &gw_jet_by_ad(s)?);
+    let exact = s.model.jet(b, t)?;
+    Ok(Some(Measured::printed(rel_err(
+        &jet_flat(&printed),
+        &jet_flat(&exact),
+    ))))
+}
+
+fn check_eq85_87_inverse(s: &Sample) -> Result<Option<Measured>> {
+    let printed = c_gw_jet(&s.setting())?;
+    Ok(Some(Measured::printed(rel_err(
+        &jet_flat(&printed),
+        &jet_flat(&gw_jet_by_ad(s)?),
+    ))))
+}
+
+fn check_eq73_74(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    let a = s.direction * (0.2 * s.wind.u());
+    let f73 = aero_force_gw_eq73(&st, &a)?;
+    let f74 = aero_force_gw_eq74(&st, &a)?;
+    Ok(Some(Measured::printed(rel_err(
+        f74.as_slice(),
+        f73.as_slice(),
+    ))))
+}
+
+fn check_a_b_gw(s: &Sample) -> Result<Option<Measured>> {
+    let st = s.setting();
+    let j = a_b_gw_jacobian(&st)?;
+    let p = a_b_gw_printed(&st)?;
+    Ok(Some(Measured::printed(rel_err(p.as_slice(), j.as_slice()))))
+}
+
+/// Turbulence scalings ε of the second-order check (relative turbulence 10 % · ε).
+pub const EPSILONS: [f64; 5] = [0.08, 0.04, 0.02, 0.01, 0.005];
+
+/// The linearisation error $\lVert\tilde f_b(\varepsilon a) - A_{b,Gw}\,\varepsilon a\rVert$
+/// for each ε of [`EPSILONS`], with $a = 0.1\,U\,d$ for the sample's unit direction $d$.
+pub fn linearisation_errors(s: &Sample) -> Result<Vec<f64>> {
+    let st = s.setting();
+    let am = a_b_gw_jacobian(&st)?;
+    EPSILONS
+        .iter()
+        .map(|&e| {
+            let a = s.direction * (0.1 * s.wind.u() * e);
+            Ok((buffeting_force_gw(&st, &a)? - am * a).norm())
+        })
+        .collect()
+}
+
+fn check_second_order(s: &Sample) -> Result<Option<Measured>> {
+    // Perturbed β~ moves by up to ~|v|/(U cos θ): keep non-periodic models off the seam.
+    if s.near_seam(0.1 / s.wind.theta().cos()) {
+        return Ok(None);
+    }
+    let errs = linearisation_errors(s)?;
+    Ok(Some(Measured::printed(
+        (log_log_slope(&EPSILONS, &errs) - 2.0).abs(),
+    )))
+}
+
+/// The Costa 3D turbulence checks.
+pub static CHECKS: &[Check] = &[
+    Check {
+        id: "costa3d.beta_t",
+        source: "costa2023",
+        equations: &["57", "79", "80"],
+        compares: "β~(u,v,w) from eq 57 (atan2 form): value and AD Jacobian at a = 0 vs printed linear form",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::beta_linear", "formulation::costa3d::instantaneous_angles"],
+        run: check_beta,
+    },
+    Check {
+        id: "costa3d.theta_t",
+        source: "costa2023",
+        equations: &["59", "81"],
+        compares: "θ~(u,v,w) from eq 59: value and AD Jacobian at a = 0 vs printed linear form",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::theta_linear", "formulation::costa3d::instantaneous_angles"],
+        run: check_theta,
+    },
+    Check {
+        id: "costa3d.T_GwLw",
+        source: "costa2023",
+        equations: &["75", "76", "82"],
+        compares: "T_GwLw~ = T_GwLs T_LsLw~(β~,θ~) (eqs 75–76): value and AD Jacobian vs printed linear matrix",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::t_gw_lw_linear", "formulation::costa3d::t_gw_lw_exact"],
+        run: check_t_gw_lw,
+    },
+    Check {
+        id: "costa3d.U2",
+        source: "costa2023",
+        equations: &["60", "83"],
+        compares: "U~² = (U+u)² + v² + w² (eq 60): value and Jacobian vs printed U² + 2Uu",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::u2_linear", "formulation::costa3d::u2_exact"],
+        run: check_u2,
+    },
+    Check {
+        id: "costa3d.C_Lw",
+        source: "costa2023",
+        equations: &["77", "84"],
+        compares: "C_Lw~(β~,θ~) = T_Lw~Ls C_Ls (eq 77): value and AD Jacobian vs printed C_Gw + C'β Δβ~ + C'θ Δθ~",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::c_lw_linear", "formulation::costa3d::c_lw_exact"],
+        run: check_c_lw,
+    },
+    Check {
+        id: "costa3d.C_derivatives",
+        source: "costa2023",
+        equations: &["85", "86", "87"],
+        compares: "C'_Ls,β and C'_Ls,θ by printed eqs 86–87 (hand ∂T/∂β, AD C'_Gw) vs AD of the Ls model",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["coefficients::ls_derivatives_eq86_87"],
+        run: check_eq86_87,
+    },
+    Check {
+        id: "costa3d.C_Gw_derivatives",
+        source: "costa2023",
+        equations: &["85", "86", "87"],
+        compares: "C_Gw, C'_Gw,β, C'_Gw,θ by eqs 85–87 solved for Gw vs AD of T_GwLs(β,θ) C_Ls(β,θ)",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["coefficients::gw_derivatives_eq85_87"],
+        run: check_eq85_87_inverse,
+    },
+    Check {
+        id: "costa3d.f_ad_eq73_vs_eq74",
+        source: "costa2023",
+        equations: &["73", "74", "75", "76", "77"],
+        compares: "non-linear f~_ad,Gw via C_Ls (eq 73) vs via T_GwLw~ C_Lw~ (eqs 74–77) at 20 % turbulence",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::aero_force_gw_eq73", "formulation::costa3d::aero_force_gw_eq74"],
+        run: check_eq73_74,
+    },
+    Check {
+        id: "costa3d.A_b_Gw",
+        source: "costa2023",
+        equations: &["78", "88", "89", "90"],
+        compares: "AD Jacobian of the non-linear f~_b,Gw (eqs 73–78) at a = 0 vs printed A_b,Gw (eq 90, χ = 1)",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::costa3d::a_b_gw_printed", "formulation::costa3d::a_b_gw_jacobian"],
+        run: check_a_b_gw,
+    },
+    Check {
+        id: "costa3d.second_order",
+        source: "costa2023",
+        equations: &["78", "88"],
+        compares: "log-log slope of |f~_b(εa) − A_b,Gw εa| over ε = 0.08 … 0.005 (10 % turbulence): expected 2",
+        measure: Measure::SlopeDeviation,
+        tolerance: 0.1,
+        erratum: None,
+        code: &["formulation::costa3d::buffeting_force_gw"],
+        run: check_second_order,
+    },
+];
+
+#[allow(dead_code)]
+fn _assert_types(_: SMatrix<f64, 6, 3>) {}
