@@ -71,6 +71,13 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Json)]
         format: Format,
     },
+    /// Write the generated pages of the derivation book (audit results, errata register,
+    /// coverage) into a folder, at the default audit sample set.
+    BookPages {
+        /// Output folder (the book's is `derivations/generated`).
+        #[arg(long, default_value = "derivations/generated")]
+        out: std::path::PathBuf,
+    },
     /// Regenerate a golden table (the same text the golden tests pin).
     Table {
         /// Which table.
@@ -86,6 +93,7 @@ pub enum Command {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Table {
     /// A_b,Gw on the β × θ grid (golden/costa3d_a_b_gw.snap).
+    #[value(name = "a-b-gw")]
     ABGw,
 }
 
@@ -152,8 +160,8 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             let a_j = costa3d::a_b_gw_jacobian(&st)?;
             let a_p = costa3d::a_b_gw_printed(&st)?;
             let v = json!({
-                "beta_deg": wind.beta().to_degrees(),
-                "theta_deg": wind.theta().to_degrees(),
+                "beta_deg": crate::frames::wrap_beta_deg(beta),
+                "theta_deg": theta,
                 "U": wind.u(),
                 "rho": rho,
                 "B": b,
@@ -166,6 +174,26 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             });
             Ok(Outcome {
                 output: format!("{v:#}\n"),
+                success: true,
+            })
+        }
+        Command::BookPages { out } => {
+            let pages = book_pages()?;
+            std::fs::create_dir_all(&out).map_err(|source| crate::Error::Io {
+                path: out.display().to_string(),
+                source,
+            })?;
+            let mut listing = String::new();
+            for (name, text) in &pages {
+                let path = out.join(name);
+                std::fs::write(&path, text).map_err(|source| crate::Error::Io {
+                    path: path.display().to_string(),
+                    source,
+                })?;
+                listing.push_str(&format!("wrote {}\n", path.display()));
+            }
+            Ok(Outcome {
+                output: listing,
                 success: true,
             })
         }
@@ -183,4 +211,16 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             })
         }
     }
+}
+
+/// The generated book pages `(file name, text)` at the default audit sample set.
+pub fn book_pages() -> crate::Result<Vec<(&'static str, String)>> {
+    let seed = audit::sample::DEFAULT_SEED;
+    let set = SampleSet::new(seed, audit::sample::DEFAULT_POINTS)?;
+    let results = audit::run_all(&set.samples);
+    Ok(vec![
+        ("audit.md", report::markdown(&results, seed)),
+        ("errata.md", audit::register::errata_markdown(&results)?),
+        ("coverage.md", audit::register::coverage_markdown(&results)?),
+    ])
 }

@@ -176,6 +176,15 @@ pub fn wrap_beta(beta: f64) -> f64 {
     b
 }
 
+/// Wrap an angle in degrees into ]−180°, 180°] (−180° → 180°), exactly for exact inputs.
+pub fn wrap_beta_deg(beta_deg: f64) -> f64 {
+    let mut b = (beta_deg + 180.0).rem_euclid(360.0) - 180.0;
+    if b <= -180.0 {
+        b += 360.0;
+    }
+    b
+}
+
 /// A validated mean wind at one element: (β, θ) in its Ls and the mean speed U.
 ///
 /// Constructed only through [`MeanWind::new`] / [`MeanWind::from_degrees`], which
@@ -213,7 +222,8 @@ impl MeanWind {
     /// β and θ in degrees (β wrapped into ]−180°, 180°]), U in m/s.
     pub fn from_degrees(beta_deg: f64, theta_deg: f64, u: f64) -> Result<Self> {
         finite("beta", beta_deg)?;
-        Self::new(wrap_beta(beta_deg.to_radians()), theta_deg.to_radians(), u)
+        let b = wrap_beta(wrap_beta_deg(beta_deg).to_radians());
+        Self::new(b, theta_deg.to_radians(), u)
     }
 
     /// β [rad].

@@ -21,6 +21,7 @@
 //! the size of the entry itself, many orders above τ (see `derivations/audit.md`).
 
 pub mod frames;
+pub mod register;
 pub mod registry;
 pub mod report;
 pub mod sample;

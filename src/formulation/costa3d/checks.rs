@@ -163,7 +163,7 @@ pub static CHECKS: &[Check] = &[
     Check {
         id: "costa3d.beta_t",
         source: "costa2023",
-        equations: &["57", "79", "80"],
+        equations: &["51", "53", "55", "57", "79", "80"],
         compares: "β~(u,v,w) from eq 57 (atan2 form): value and AD Jacobian at a = 0 vs printed linear form",
         measure: Measure::Relative,
         tolerance: TOL,

@@ -1,0 +1,218 @@
+//! The `skewwind` binary as a user runs it.
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_skewwind"))
+        .args(args)
+        .output()
+        .expect("binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+const EXAMPLE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/data/coefficients/example.json"
+);
+
+#[test]
+fn audit_prints_a_passing_table() {
+    let (code, out, _) = run(&["audit", "--points", "20"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("costa3d.A_b_Gw"));
+    assert!(out.contains(" 0 failed"));
+}
+
+#[test]
+fn audit_json_is_parseable_and_deterministic() {
+    let (c1, a, _) = run(&["audit", "--points", "10", "--format", "json", "--seed", "7"]);
+    let (_, b, _) = run(&["audit", "--points", "10", "--format", "json", "--seed", "7"]);
+    assert_eq!(c1, 0);
+    assert_eq!(a, b);
+    let v: serde_json::Value = serde_json::from_str(&a).unwrap();
+    assert_eq!(v["summary"]["failed"], 0);
+    assert!(v["checks"].as_array().unwrap().len() >= 13);
+}
+
+#[test]
+fn matrices_prints_the_documented_object() {
+    let (code, out, err) = run(&[
+        "matrices",
+        "--beta",
+        "-41",
+        "--theta",
+        "3",
+        "--u",
+        "30",
+        "--coefficients",
+        EXAMPLE,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["beta_deg"].as_f64().unwrap(), -41.0);
+    for key in ["C_Ls", "C_Ls_dbeta", "C_Ls_dtheta"] {
+        assert_eq!(v[key].as_array().unwrap().len(), 6, "{key}");
+    }
+    let j = v["A_b_Gw_jacobian"].as_array().unwrap();
+    let p = v["A_b_Gw_closed_form"].as_array().unwrap();
+    assert_eq!(j.len(), 6);
+    for (rj, rp) in j.iter().zip(p) {
+        let (rj, rp) = (rj.as_array().unwrap(), rp.as_array().unwrap());
+        assert_eq!(rj.len(), 3);
+        for (x, y) in rj.iter().zip(rp) {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!((x - y).abs() <= 1e-9 * x.abs().max(1.0));
+        }
+    }
+}
+
+#[test]
+fn beta_is_wrapped_with_minus_180_to_180() {
+    let (code, out, _) = run(&[
+        "matrices",
+        "--beta",
+        "-180",
+        "--theta",
+        "0",
+        "--u",
+        "10",
+        "--coefficients",
+        "example",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["beta_deg"].as_f64().unwrap(), 180.0);
+    let (_, out, _) = run(&[
+        "matrices",
+        "--beta",
+        "350",
+        "--theta",
+        "0",
+        "--u",
+        "10",
+        "--coefficients",
+        "example",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!((v["beta_deg"].as_f64().unwrap() + 10.0).abs() < 1e-12);
+}
+
+#[test]
+fn bad_input_gives_a_clear_error_and_nonzero_exit() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &[
+                "matrices",
+                "--beta",
+                "0",
+                "--theta",
+                "90",
+                "--u",
+                "10",
+                "--coefficients",
+                "example",
+            ],
+            "inclination",
+        ),
+        (
+            &[
+                "matrices",
+                "--beta",
+                "0",
+                "--theta",
+                "0",
+                "--u",
+                "0",
+                "--coefficients",
+                "example",
+            ],
+            "must be positive",
+        ),
+        (
+            &[
+                "matrices",
+                "--beta",
+                "NaN",
+                "--theta",
+                "0",
+                "--u",
+                "10",
+                "--coefficients",
+                "example",
+            ],
+            "not a finite",
+        ),
+        (
+            &[
+                "matrices",
+                "--beta",
+                "0",
+                "--theta",
+                "0",
+                "--u",
+                "10",
+                "--coefficients",
+                "/nonexistent.json",
+            ],
+            "nonexistent",
+        ),
+        (
+            &[
+                "matrices",
+                "--beta",
+                "0",
+                "--theta",
+                "0",
+                "--u",
+                "10",
+                "--coefficients",
+                "example",
+                "--rho",
+                "-1",
+            ],
+            "rho",
+        ),
+        (&["audit", "--bogus"], "unexpected argument"),
+    ];
+    for (args, needle) in cases {
+        let (code, out, err) = run(args);
+        assert_ne!(code, 0, "{args:?}: {out}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn malformed_coefficient_file_names_the_problem() {
+    let dir = std::env::temp_dir().join(format!("skewwind-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("bad.json");
+    std::fs::write(&f, r#"{"system": "Ls", "components": {"Cx": [[0, 0, 1]]}}"#).unwrap();
+    let (code, _, err) = run(&[
+        "matrices",
+        "--beta",
+        "0",
+        "--theta",
+        "0",
+        "--u",
+        "10",
+        "--coefficients",
+        f.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("missing component \"Cy\""), "{err}");
+}
+
+#[test]
+fn table_command_prints_the_golden_text() {
+    let (code, out, _) = run(&["table", "a-b-gw"]);
+    assert_eq!(code, 0);
+    let m = skewwind::coefficients::Polynomial::example().unwrap();
+    let expected =
+        skewwind::golden::a_b_gw_table(&m, skewwind::formulation::Section::default()).unwrap();
+    assert_eq!(out, expected);
+}
