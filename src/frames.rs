@@ -3,51 +3,53 @@
 //!
 //! Conventions (Costa 2023, Section 3.4):
 //!
-//! * **Gw** $(X_u, Y_v, Z_w)$ — global wind: $X_u$ along the mean wind $U$.
-//! * **Ls** $(x, y, z)$ — an element's local structural system, $x$ along the element.
-//! * **Lw~** — the local *instantaneous* wind system, $X_{\tilde U}$ along $\tilde U$,
-//!   $Y_{\tilde U}$ in the $xy$-plane (eq. 71).
-//! * $\beta \in\, ]-180°, 180°]$: the angle between $y$ and the projection of $X_u$ on the
-//!   $xy$-plane, positive when that projection points along $-x$;
-//!   $\theta \in\, ]-90°, 90°[$: the angle between the $xy$-plane and $X_u$, positive towards $+z$.
+//! * **Gw** $`(X_u, Y_v, Z_w)`$ — global wind: $`X_u`$ along the mean wind $`U`$.
+//! * **Ls** $`(x, y, z)`$ — an element's local structural system, $`x`$ along the element.
+//! * **Lw~** — the local *instantaneous* wind system, $`X_{\tilde U}`$ along $`\tilde U`$,
+//!   $`Y_{\tilde U}`$ in the $`xy`$-plane (eq. 71).
+//! * $`\beta \in\, ]-180°, 180°]`$: the angle between $`y`$ and the projection of $`X_u`$ on the
+//!   $`xy`$-plane, positive when that projection points along $`-x`$;
+//!   $`\theta \in\, ]-90°, 90°[`$: the angle between the $`xy`$-plane and $`X_u`$, positive towards $`+z`$.
 //!
-//! A transformation matrix $T_{AB}$ takes components in $B$ to components in $A$:
-//! $v_A = T_{AB}\, v_B$, and $T_{BA} = T_{AB}^{-1} = T_{AB}^T$ (eq. 44).
+//! A transformation matrix $`T_{AB}`$ takes components in $`B`$ to components in $`A`$:
+//! $`v_A = T_{AB}\, v_B`$, and $`T_{BA} = T_{AB}^{-1} = T_{AB}^T`$ (eq. 44).
 //!
 //! The audit works in the element's own frames, where Gw follows from the local mean
 //! angles by the eq. (49) form with Gs → Ls:
-//! $$T_{LsGw} = R_Z(\beta + \pi/2)\, R_Y(-\theta), \qquad T_{GwLs} = T_{LsGw}^T .$$
+//! ```math
+//! T_{LsGw} = R_Z(\beta + \pi/2)\, R_Y(-\theta), \qquad T_{GwLs} = T_{LsGw}^T .
+//! ```
 
 use crate::error::{finite, Error, Result};
 use crate::scalar::{atan2, c, Real};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// Eq. (46): elemental rotation about $X$ by $\gamma$ (right-hand rule),
-/// $R_X(\gamma) = \begin{bmatrix}1&0&0\\0&\cos\gamma&-\sin\gamma\\0&\sin\gamma&\cos\gamma\end{bmatrix}$.
+/// Eq. (46): elemental rotation about $`X`$ by $`\gamma`$ (right-hand rule),
+/// $`R_X(\gamma) = \begin{bmatrix}1&0&0\\0&\cos\gamma&-\sin\gamma\\0&\sin\gamma&\cos\gamma\end{bmatrix}`$.
 pub fn r_x<D: Real>(g: D) -> Matrix3<D> {
     let (s, co) = (g.sin(), g.cos());
     let (o, z) = (c::<D>(1.0), c::<D>(0.0));
     Matrix3::new(o, z, z, z, co, -s, z, s, co)
 }
 
-/// Eq. (47): elemental rotation about $Y$ by $\gamma$,
-/// $R_Y(\gamma) = \begin{bmatrix}\cos\gamma&0&\sin\gamma\\0&1&0\\-\sin\gamma&0&\cos\gamma\end{bmatrix}$.
+/// Eq. (47): elemental rotation about $`Y`$ by $`\gamma`$,
+/// $`R_Y(\gamma) = \begin{bmatrix}\cos\gamma&0&\sin\gamma\\0&1&0\\-\sin\gamma&0&\cos\gamma\end{bmatrix}`$.
 pub fn r_y<D: Real>(g: D) -> Matrix3<D> {
     let (s, co) = (g.sin(), g.cos());
     let (o, z) = (c::<D>(1.0), c::<D>(0.0));
     Matrix3::new(co, z, s, z, o, z, -s, z, co)
 }
 
-/// Eq. (48): elemental rotation about $Z$ by $\gamma$,
-/// $R_Z(\gamma) = \begin{bmatrix}\cos\gamma&-\sin\gamma&0\\\sin\gamma&\cos\gamma&0\\0&0&1\end{bmatrix}$.
+/// Eq. (48): elemental rotation about $`Z`$ by $`\gamma`$,
+/// $`R_Z(\gamma) = \begin{bmatrix}\cos\gamma&-\sin\gamma&0\\\sin\gamma&\cos\gamma&0\\0&0&1\end{bmatrix}`$.
 pub fn r_z<D: Real>(g: D) -> Matrix3<D> {
     let (s, co) = (g.sin(), g.cos());
     let (o, z) = (c::<D>(1.0), c::<D>(0.0));
     Matrix3::new(co, -s, z, s, co, z, z, z, o)
 }
 
-/// Eq. (43): the 6-DOF transformation $\operatorname{diag}(T, T)$ for forces and moments.
+/// Eq. (43): the 6-DOF transformation $`\operatorname{diag}(T, T)`$ for forces and moments.
 pub fn block6<D: Real>(t: &Matrix3<D>) -> Matrix6<D> {
     let mut m = Matrix6::from_element(c::<D>(0.0));
     m.fixed_view_mut::<3, 3>(0, 0).copy_from(t);
@@ -56,17 +58,19 @@ pub fn block6<D: Real>(t: &Matrix3<D>) -> Matrix6<D> {
 }
 
 /// Eq. (49), as the product of rotations:
-/// $T_{GwGs} = \left(R_Z(\pi/2 + \beta_G)\, R_Y(-\theta_G)\right)^T$.
+/// $`T_{GwGs} = \left(R_Z(\pi/2 + \beta_G)\, R_Y(-\theta_G)\right)^T`$.
 pub fn t_gw_gs<D: Real>(beta_g: D, theta_g: D) -> Matrix3<D> {
     (r_z(beta_g + c::<D>(FRAC_PI_2)) * r_y(-theta_g)).transpose()
 }
 
 /// Eq. (49), the explicit matrix as printed:
-/// $$T_{GwGs} = \begin{bmatrix}
+/// ```math
+/// T_{GwGs} = \begin{bmatrix}
 /// -\cos\theta_G\sin\beta_G & \cos\theta_G\cos\beta_G & \sin\theta_G\\
 /// -\cos\beta_G & -\sin\beta_G & 0\\
 /// \sin\theta_G\sin\beta_G & -\sin\theta_G\cos\beta_G & \cos\theta_G
-/// \end{bmatrix}.$$
+/// \end{bmatrix}.
+/// ```
 pub fn t_gw_gs_printed<D: Real>(beta_g: D, theta_g: D) -> Matrix3<D> {
     let (sb, cb) = (beta_g.sin(), beta_g.cos());
     let (st, ct) = (theta_g.sin(), theta_g.cos());
@@ -74,18 +78,18 @@ pub fn t_gw_gs_printed<D: Real>(beta_g: D, theta_g: D) -> Matrix3<D> {
     Matrix3::new(-ct * sb, ct * cb, st, -cb, -sb, z, st * sb, -st * cb, ct)
 }
 
-/// $T_{LsGw}(\beta, \theta) = R_Z(\beta + \pi/2)\,R_Y(-\theta)$: eq. (49) with Gs → Ls,
+/// $`T_{LsGw}(\beta, \theta) = R_Z(\beta + \pi/2)\,R_Y(-\theta)`$: eq. (49) with Gs → Ls,
 /// the local mean wind angles in place of the global ones.
 pub fn t_ls_gw<D: Real>(beta: D, theta: D) -> Matrix3<D> {
     r_z(beta + c::<D>(FRAC_PI_2)) * r_y(-theta)
 }
 
-/// $T_{GwLs} = T_{LsGw}^T$ (eqs 44, 49).
+/// $`T_{GwLs} = T_{LsGw}^T`$ (eqs 44, 49).
 pub fn t_gw_ls<D: Real>(beta: D, theta: D) -> Matrix3<D> {
     t_ls_gw(beta, theta).transpose()
 }
 
-/// $\partial T_{LsGw}/\partial\beta$, differentiated by hand from the explicit eq. (49)
+/// $`\partial T_{LsGw}/\partial\beta`$, differentiated by hand from the explicit eq. (49)
 /// matrix (used by the printed eq. 86, never by the automatic-differentiation path).
 pub fn dt_ls_gw_dbeta(beta: f64, theta: f64) -> Matrix3<f64> {
     let (sb, cb) = beta.sin_cos();
@@ -93,19 +97,19 @@ pub fn dt_ls_gw_dbeta(beta: f64, theta: f64) -> Matrix3<f64> {
     Matrix3::new(-ct * cb, sb, st * cb, -ct * sb, -cb, st * sb, 0.0, 0.0, 0.0)
 }
 
-/// $\partial T_{LsGw}/\partial\theta$, by hand from eq. (49) (used by the printed eq. 87).
+/// $`\partial T_{LsGw}/\partial\theta`$, by hand from eq. (49) (used by the printed eq. 87).
 pub fn dt_ls_gw_dtheta(beta: f64, theta: f64) -> Matrix3<f64> {
     let (sb, cb) = beta.sin_cos();
     let (st, ct) = theta.sin_cos();
     Matrix3::new(st * sb, 0.0, ct * sb, -st * cb, 0.0, -ct * cb, ct, 0.0, -st)
 }
 
-/// Eq. (76): $T_{LsLw\sim} = \left(R_Y(\tilde\theta)\, R_Z(-\tilde\beta - \pi/2)\right)^T$.
+/// Eq. (76): $`T_{LsLw\sim} = \left(R_Y(\tilde\theta)\, R_Z(-\tilde\beta - \pi/2)\right)^T`$.
 pub fn t_ls_lw<D: Real>(beta_t: D, theta_t: D) -> Matrix3<D> {
     (r_y(theta_t) * r_z(-beta_t - c::<D>(FRAC_PI_2))).transpose()
 }
 
-/// Eq. (75): $T_{GwLw\sim} = T_{GwLs}\, T_{LsLw\sim}$.
+/// Eq. (75): $`T_{GwLw\sim} = T_{GwLs}\, T_{LsLw\sim}`$.
 pub fn t_gw_lw<D: Real>(t_gw_ls: &Matrix3<D>, beta_t: D, theta_t: D) -> Matrix3<D> {
     t_gw_ls * t_ls_lw(beta_t, theta_t)
 }
@@ -122,7 +126,7 @@ pub struct WindAngles<D> {
 }
 
 /// Eqs (56)–(60) in the atan2 form the thesis gives beside eq. (57):
-/// $\beta = \operatorname{atan2}(-U_x, U_y)$, $\theta = \arcsin(U_z/U)$, $U = \lVert U_{Ls}\rVert$,
+/// $`\beta = \operatorname{atan2}(-U_x, U_y)`$, $`\theta = \arcsin(U_z/U)`$, $`U = \lVert U_{Ls}\rVert`$,
 /// for a wind vector in an element's Ls components.
 ///
 /// Uses [`crate::scalar::atan2`], so derivatives are exact and finite at β = ±90° and 180°.
@@ -151,9 +155,9 @@ pub fn angles_from_wind<D: Real>(u_ls: &Vector3<D>) -> Result<WindAngles<D>> {
     Ok(WindAngles { beta, theta, speed })
 }
 
-/// Eq. (56) exactly as printed: $\beta = -\arccos(U_y/U_{xy})\,\operatorname{sgn}(U_x)$.
+/// Eq. (56) exactly as printed: $`\beta = -\arccos(U_y/U_{xy})\,\operatorname{sgn}(U_x)`$.
 ///
-/// Kept to show why skewwind uses the atan2 form: with $\operatorname{sgn}(0) = 0$ this gives
+/// Kept to show why skewwind uses the atan2 form: with $`\operatorname{sgn}(0) = 0`$ this gives
 /// β = 0 for a wind blowing along −y (β = 180°), and its derivative is singular at 0° and 180°.
 pub fn beta_printed_arccos_sgn(u_ls: &Vector3<f64>) -> f64 {
     let uxy = (u_ls[0].powi(2) + u_ls[1].powi(2)).sqrt();
@@ -238,11 +242,11 @@ impl MeanWind {
     pub fn u(&self) -> f64 {
         self.u
     }
-    /// $T_{LsGw}(\beta,\theta)$ in `f64`.
+    /// $`T_{LsGw}(\beta,\theta)`$ in `f64`.
     pub fn t_ls_gw(&self) -> Matrix3<f64> {
         t_ls_gw(self.beta, self.theta)
     }
-    /// $T_{GwLs}(\beta,\theta)$ in `f64`.
+    /// $`T_{GwLs}(\beta,\theta)`$ in `f64`.
     pub fn t_gw_ls(&self) -> Matrix3<f64> {
         t_gw_ls(self.beta, self.theta)
     }

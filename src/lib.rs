@@ -7,7 +7,7 @@
 //! against the other over the whole (β, θ) domain.
 //!
 //! * [`frames`] — rotations, transformation matrices, wind angles (eqs 43–60, 75–76).
-//! * [`coefficients`] — coefficient models $C_{Ls}(\beta,\theta)$ (eqs 73, 77, 84–87, 214).
+//! * [`coefficients`] — coefficient models $`C_{Ls}(\beta,\theta)`$ (eqs 73, 77, 84–87, 214).
 //! * [`formulation`] — one module per theory; [`formulation::costa3d`] (eqs 73–90).
 //! * [`audit`] — checks, the registry, sampling and reports.
 //! * [`golden`] — the reviewed tables pinned in `golden/`.

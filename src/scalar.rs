@@ -23,12 +23,14 @@ pub fn c<D: Real>(x: f64) -> D {
 ///
 /// num-dual's `atan2` differentiates through `atan(y/x)`, which is NaN when `x` is
 /// exactly zero (in skewwind: β = ±90°). Here the point is first rotated by its own
-/// angle $a_0 = \operatorname{atan2}(y_0, x_0)$, so that
-/// $$\operatorname{atan2}(y, x) = a_0 + \arctan\frac{y'}{x'},\qquad
+/// angle $`a_0 = \operatorname{atan2}(y_0, x_0)`$, so that
+/// ```math
+/// \operatorname{atan2}(y, x) = a_0 + \arctan\frac{y'}{x'},\qquad
 /// \begin{bmatrix} x' \\ y' \end{bmatrix} =
 /// \begin{bmatrix} \cos a_0 & \sin a_0 \\ -\sin a_0 & \cos a_0 \end{bmatrix}
-/// \begin{bmatrix} x \\ y \end{bmatrix},$$
-/// where $x' = r > 0$ at the real point: smooth, and exact to every derivative order.
+/// \begin{bmatrix} x \\ y \end{bmatrix},
+/// ```
+/// where $`x' = r > 0`$ at the real point: smooth, and exact to every derivative order.
 #[inline]
 pub fn atan2<D: Real>(y: D, x: D) -> D {
     let a0 = y.re().atan2(x.re());

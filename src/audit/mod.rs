@@ -14,10 +14,10 @@
 //! * *failed* — anything else (including a declared erratum that no sample reproduces, so
 //!   an erratum can never go stale silently).
 //!
-//! **Error measure** for matrices: $\lVert P - J\rVert_F / \lVert J\rVert_F$ with $J$ the AD
-//! Jacobian (absolute when $J = 0$). τ = 1e-10: both sides are evaluated in double
+//! **Error measure** for matrices: $`\lVert P - J\rVert_F / \lVert J\rVert_F`$ with $`J`$ the AD
+//! Jacobian (absolute when $`J = 0`$). τ = 1e-10: both sides are evaluated in double
 //! precision from the same coefficient jet, so they differ by rounding only, amplified by
-//! at most $1/\cos^2\theta \approx 33$ at θ = 80°; a genuine error in a printed entry is of
+//! at most $`1/\cos^2\theta \approx 33`$ at θ = 80°; a genuine error in a printed entry is of
 //! the size of the entry itself, many orders above τ (see `derivations/audit.md`).
 
 pub mod frames;
@@ -216,7 +216,7 @@ pub fn run_all(samples: &[Sample]) -> Vec<CheckResult> {
         .collect()
 }
 
-/// $\lVert P - J\rVert_F / \lVert J\rVert_F$ (absolute when $J = 0$), over flat slices.
+/// $`\lVert P - J\rVert_F / \lVert J\rVert_F`$ (absolute when $`J = 0`$), over flat slices.
 pub fn rel_err(printed: &[f64], reference: &[f64]) -> f64 {
     let num: f64 = printed
         .iter()
@@ -235,7 +235,7 @@ pub fn rel_err(printed: &[f64], reference: &[f64]) -> f64 {
     }
 }
 
-/// Least-squares slope of $\log y$ against $\log x$.
+/// Least-squares slope of $`\log y`$ against $`\log x`$.
 pub fn log_log_slope(x: &[f64], y: &[f64]) -> f64 {
     let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
     let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();

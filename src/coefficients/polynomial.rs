@@ -1,6 +1,6 @@
 //! Bivariate polynomial coefficient models (the eq. 214 form) and their JSON files.
 //!
-//! Eq. (214): each component is $C_k(\beta,\theta) = \sum_{(i,j)} c^{(k)}_{ij}\,\beta^i\theta^j$
+//! Eq. (214): each component is $`C_k(\beta,\theta) = \sum_{(i,j)} c^{(k)}_{ij}\,\beta^i\theta^j`$
 //! with β, θ in radians. The model is **not** periodic: it is evaluated as given on
 //! β ∈ ]−180°, 180°].
 //!
@@ -24,7 +24,7 @@ use std::collections::BTreeSet;
 /// The example model shipped with skewwind (`data/coefficients/example.json`).
 pub const EXAMPLE_JSON: &str = include_str!("../../data/coefficients/example.json");
 
-/// One term $c\,\beta^i\theta^j$.
+/// One term $`c\,\beta^i\theta^j`$.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Term {
     /// Power of β.
@@ -35,7 +35,7 @@ pub struct Term {
     pub c: f64,
 }
 
-/// Six bivariate polynomials in (β, θ), one per component of $C_{Ls}$.
+/// Six bivariate polynomials in (β, θ), one per component of $`C_{Ls}`$.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polynomial {
     name: String,
@@ -194,7 +194,7 @@ impl CoefficientModel for Polynomial {
     fn name(&self) -> String {
         self.name.clone()
     }
-    /// Eq. (214): $C_k = \sum c_{ij}\beta^i\theta^j$.
+    /// Eq. (214): $`C_k = \sum c_{ij}\beta^i\theta^j`$.
     fn c_ls<D: Real>(&self, beta: D, theta: D) -> Result<Vector6<D>> {
         let mut out = Vector6::from_element(c::<D>(0.0));
         for (k, ts) in self.terms.iter().enumerate() {

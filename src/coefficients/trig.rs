@@ -1,7 +1,9 @@
 //! Random smooth coefficient models for the property tests.
 //!
-//! $$C_k(\beta,\theta) = \sum_{m=0}^{M}\sum_{n=0}^{N}
-//! \left(a_{kmn}\cos m\beta + b_{kmn}\sin m\beta\right)\theta^n ,$$
+//! ```math
+//! C_k(\beta,\theta) = \sum_{m=0}^{M}\sum_{n=0}^{N}
+//! \left(a_{kmn}\cos m\beta + b_{kmn}\sin m\beta\right)\theta^n ,
+//! ```
 //! periodic in β, so nothing jumps at ±180°, with random coefficients drawn from a seed
 //! and scaled like a bridge deck's (drag of order 1, lift slope of order 3/rad).
 

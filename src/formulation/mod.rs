@@ -47,7 +47,7 @@ impl Section {
     pub fn b(&self) -> f64 {
         self.b
     }
-    /// Eq. (73): $\boldsymbol B = \operatorname{diag}(B, B, B, B^2, B^2, B^2)$.
+    /// Eq. (73): $`\boldsymbol B = \operatorname{diag}(B, B, B, B^2, B^2, B^2)`$.
     pub fn b_matrix<D: Real>(&self) -> Matrix6<D> {
         let b = self.b;
         Matrix6::from_diagonal(&nalgebra::Vector6::new(b, b, b, b * b, b * b, b * b).map(c::<D>))
@@ -70,6 +70,6 @@ pub struct Setting<'a> {
     pub wind: MeanWind,
     /// ρ and B.
     pub section: Section,
-    /// $C_{Ls}(\beta, \theta)$.
+    /// $`C_{Ls}(\beta, \theta)`$.
     pub model: &'a dyn DynModel,
 }

@@ -75,7 +75,7 @@ fn check_c_lw(s: &Sample) -> Result<Option<Measured>> {
     compare::<6>(|a| c_lw_exact(&st, a), |a| c_lw_linear(&st, a))
 }
 
-/// AD of $C_{Gw}(\beta,\theta) = T_{GwLs}C_{Ls}$ as a function of the mean angles.
+/// AD of $`C_{Gw}(\beta,\theta) = T_{GwLs}C_{Ls}`$ as a function of the mean angles.
 fn gw_jet_by_ad(s: &Sample) -> Result<Jet> {
     let (b, t) = (s.wind.beta(), s.wind.theta());
     let (v, j) = jacobian::<2, 6, _>(|x| c_gw(s.model.as_ref(), x[0], x[1]), &Vector2::new(b, t))?;
@@ -133,8 +133,8 @@ fn check_a_b_gw(s: &Sample) -> Result<Option<Measured>> {
 /// Turbulence scalings ε of the second-order check (relative turbulence 10 % · ε).
 pub const EPSILONS: [f64; 5] = [0.08, 0.04, 0.02, 0.01, 0.005];
 
-/// The linearisation error $\lVert\tilde f_b(\varepsilon a) - A_{b,Gw}\,\varepsilon a\rVert$
-/// for each ε of [`EPSILONS`], with $a = 0.1\,U\,d$ for the sample's unit direction $d$.
+/// The linearisation error $`\lVert\tilde f_b(\varepsilon a) - A_{b,Gw}\,\varepsilon a\rVert`$
+/// for each ε of [`EPSILONS`], with $`a = 0.1\,U\,d`$ for the sample's unit direction $`d`$.
 pub fn linearisation_errors(s: &Sample) -> Result<Vec<f64>> {
     let st = s.setting();
     let am = a_b_gw_jacobian(&st)?;

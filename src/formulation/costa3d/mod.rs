@@ -2,18 +2,20 @@
 //! (thesis Section 3.5.1, eqs 73–90).
 //!
 //! **Non-linear definition** (eqs 51–60, 73–78). With the turbulence
-//! $a_{Gw} = [u, v, w]^T$ the instantaneous wind is $\tilde U_{Gw} = [U+u, v, w]^T$ (eq. 51),
-//! in the element's system $\tilde U_{Ls} = T_{LsGw}\tilde U_{Gw}$ (eq. 53), with exact
-//! $\tilde\beta$, $\tilde\theta$, $\tilde U$ from it (eqs 57, 59, 60). The force per unit length is
-//! $$\tilde f_{ad,Gw} = T_{GwLs}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Ls}(\tilde\beta,\tilde\theta)
+//! $`a_{Gw} = [u, v, w]^T`$ the instantaneous wind is $`\tilde U_{Gw} = [U+u, v, w]^T`$ (eq. 51),
+//! in the element's system $`\tilde U_{Ls} = T_{LsGw}\tilde U_{Gw}`$ (eq. 53), with exact
+//! $`\tilde\beta`$, $`\tilde\theta`$, $`\tilde U`$ from it (eqs 57, 59, 60). The force per unit length is
+//! ```math
+//! \tilde f_{ad,Gw} = T_{GwLs}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Ls}(\tilde\beta,\tilde\theta)
 //! = T_{GwLw\sim}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Lw\sim}(\tilde\beta,\tilde\theta)
-//! \qquad\text{(eqs 73, 74)}$$
-//! and the buffeting part is $\tilde f_{b,Gw} = \tilde f_{ad,Gw} - \tfrac12\rho U^2\boldsymbol B C_{Gw}$ (eq. 78).
+//! \qquad\text{(eqs 73, 74)}
+//! ```
+//! and the buffeting part is $`\tilde f_{b,Gw} = \tilde f_{ad,Gw} - \tfrac12\rho U^2\boldsymbol B C_{Gw}`$ (eq. 78).
 //!
-//! **Printed linear forms** (eqs 80–84, 90): $\tilde f_{b,Gw} \approx A_{b,Gw}\, a_{Gw}$ with
-//! $A_{b,Gw}$ of eq. (90) at all admittances χ = 1.
+//! **Printed linear forms** (eqs 80–84, 90): $`\tilde f_{b,Gw} \approx A_{b,Gw}\, a_{Gw}`$ with
+//! $`A_{b,Gw}`$ of eq. (90) at all admittances χ = 1.
 //!
-//! The audit ([`checks`]) compares the AD Jacobians of the non-linear forms at $a = 0$
+//! The audit ([`checks`]) compares the AD Jacobians of the non-linear forms at $`a = 0`$
 //! with every printed form.
 
 pub mod checks;
@@ -26,39 +28,41 @@ use crate::scalar::{c, jacobian, Real};
 use nalgebra::{Matrix3, Matrix6x3, SVector, Vector3, Vector6};
 use num_dual::DualSVec64;
 
-/// Eqs (51), (53): $\tilde U_{Ls} = T_{LsGw}\,[U+u, v, w]^T$.
+/// Eqs (51), (53): $`\tilde U_{Ls} = T_{LsGw}\,[U+u, v, w]^T`$.
 pub fn wind_ls<D: Real>(s: &Setting, a: &Vector3<D>) -> Vector3<D> {
     let u_gw = Vector3::new(a[0] + c::<D>(s.wind.u()), a[1], a[2]);
     s.wind.t_ls_gw().map(c::<D>) * u_gw
 }
 
-/// Eqs (55), (57), (59), (60): exact $\tilde\beta$, $\tilde\theta$ and $\tilde U$
+/// Eqs (55), (57), (59), (60): exact $`\tilde\beta`$, $`\tilde\theta`$ and $`\tilde U`$
 /// (β~ by the atan2 form, with exact derivatives at ±90° and 180°).
 pub fn instantaneous_angles<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<WindAngles<D>> {
     angles_from_wind(&wind_ls(s, a))
 }
 
-/// Eq. (80), as printed: $\tilde\beta \approx \beta + \dfrac{v}{U\cos\theta}$.
+/// Eq. (80), as printed: $`\tilde\beta \approx \beta + \dfrac{v}{U\cos\theta}`$.
 pub fn beta_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> D {
     c::<D>(s.wind.beta()) + a[1] / (s.wind.u() * s.wind.theta().cos())
 }
 
-/// Eq. (81), as printed: $\tilde\theta \approx \theta + \dfrac{w}{U}$.
+/// Eq. (81), as printed: $`\tilde\theta \approx \theta + \dfrac{w}{U}`$.
 pub fn theta_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> D {
     c::<D>(s.wind.theta()) + a[2] / s.wind.u()
 }
 
-/// Eqs (75)–(76), exact: $T_{GwLw\sim} = T_{GwLs}\,T_{LsLw\sim}(\tilde\beta,\tilde\theta)$.
+/// Eqs (75)–(76), exact: $`T_{GwLw\sim} = T_{GwLs}\,T_{LsLw\sim}(\tilde\beta,\tilde\theta)`$.
 pub fn t_gw_lw_exact<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Matrix3<D>> {
     let ang = instantaneous_angles(s, a)?;
     Ok(t_gw_lw(&s.wind.t_gw_ls().map(c::<D>), ang.beta, ang.theta))
 }
 
 /// Eq. (82), as printed:
-/// $$T_{GwLw\sim} \approx \begin{bmatrix}
+/// ```math
+/// T_{GwLw\sim} \approx \begin{bmatrix}
 /// 1 & -\frac{v}{U} & -\frac{w}{U}\\
 /// \frac{v}{U} & 1 & -\frac{v\tan\theta}{U}\\
-/// \frac{w}{U} & \frac{v\tan\theta}{U} & 1 \end{bmatrix}.$$
+/// \frac{w}{U} & \frac{v\tan\theta}{U} & 1 \end{bmatrix}.
+/// ```
 pub fn t_gw_lw_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> Matrix3<D> {
     let uu = s.wind.u();
     let tt = s.wind.theta().tan();
@@ -67,32 +71,32 @@ pub fn t_gw_lw_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> Matrix3<D> {
     Matrix3::new(o, -v, -w, v, o, -v * tt, w, v * tt, o)
 }
 
-/// Eq. (60), exact: $\tilde U^2 = (U+u)^2 + v^2 + w^2$.
+/// Eq. (60), exact: $`\tilde U^2 = (U+u)^2 + v^2 + w^2`$.
 pub fn u2_exact<D: Real>(s: &Setting, a: &Vector3<D>) -> D {
     let x = a[0] + c::<D>(s.wind.u());
     x * x + a[1] * a[1] + a[2] * a[2]
 }
 
-/// Eq. (83), as printed: $\tilde U^2 \approx U^2 + 2Uu$.
+/// Eq. (83), as printed: $`\tilde U^2 \approx U^2 + 2Uu`$.
 pub fn u2_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> D {
     let uu = s.wind.u();
     c::<D>(uu * uu) + a[0] * (2.0 * uu)
 }
 
-/// Eq. (77) at the instantaneous angles, exact: $C_{Lw\sim}(\tilde\beta, \tilde\theta)$.
+/// Eq. (77) at the instantaneous angles, exact: $`C_{Lw\sim}(\tilde\beta, \tilde\theta)`$.
 pub fn c_lw_exact<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
     let ang = instantaneous_angles(s, a)?;
     c_lw(s.model, ang.beta, ang.theta)
 }
 
-/// $C_{Gw}$, $C'_{Gw,\beta}$, $C'_{Gw,\theta}$ at the mean angles, by eqs (85)–(87).
+/// $`C_{Gw}`$, $`C'_{Gw,\beta}`$, $`C'_{Gw,\theta}`$ at the mean angles, by eqs (85)–(87).
 pub fn c_gw_jet(s: &Setting) -> Result<Jet> {
     let (b, t) = (s.wind.beta(), s.wind.theta());
     Ok(gw_derivatives_eq85_87(b, t, &s.model.jet(b, t)?))
 }
 
 /// Eq. (84), as printed, with eqs (80)–(81) for the angle increments:
-/// $\tilde C_{Lw\sim} \approx C_{Gw} + C'_{Gw,\beta}\,\Delta\tilde\beta + C'_{Gw,\theta}\,\Delta\tilde\theta$.
+/// $`\tilde C_{Lw\sim} \approx C_{Gw} + C'_{Gw,\beta}\,\Delta\tilde\beta + C'_{Gw,\theta}\,\Delta\tilde\theta`$.
 pub fn c_lw_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
     let j = c_gw_jet(s)?;
     let db = beta_linear(s, a) - c::<D>(s.wind.beta());
@@ -102,7 +106,7 @@ pub fn c_lw_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
     }))
 }
 
-/// Eq. (73): $\tilde f_{ad,Gw} = T_{GwLs}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Ls}(\tilde\beta,\tilde\theta)$.
+/// Eq. (73): $`\tilde f_{ad,Gw} = T_{GwLs}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Ls}(\tilde\beta,\tilde\theta)`$.
 pub fn aero_force_gw_eq73<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
     let ang = instantaneous_angles(s, a)?;
     let q = ang.speed * ang.speed * (0.5 * s.section.rho());
@@ -110,8 +114,8 @@ pub fn aero_force_gw_eq73<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector
     Ok(block6(&s.wind.t_gw_ls().map(c::<D>)) * f_ls)
 }
 
-/// Eq. (74): $\tilde f_{ad,Gw} = T_{GwLw\sim}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Lw\sim}(\tilde\beta,\tilde\theta)$,
-/// with $T_{GwLw\sim}$ by eqs (75)–(76).
+/// Eq. (74): $`\tilde f_{ad,Gw} = T_{GwLw\sim}\,\tfrac12\rho\tilde U^2\boldsymbol B\, C_{Lw\sim}(\tilde\beta,\tilde\theta)`$,
+/// with $`T_{GwLw\sim}`$ by eqs (75)–(76).
 pub fn aero_force_gw_eq74<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
     let ang = instantaneous_angles(s, a)?;
     let q = ang.speed * ang.speed * (0.5 * s.section.rho());
@@ -120,20 +124,20 @@ pub fn aero_force_gw_eq74<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector
     Ok(block6(&t) * f_lw)
 }
 
-/// Eq. (78), mean part: $f_{mean,Gw} = \tfrac12\rho U^2\boldsymbol B\, C_{Gw}(\beta,\theta)$.
+/// Eq. (78), mean part: $`f_{mean,Gw} = \tfrac12\rho U^2\boldsymbol B\, C_{Gw}(\beta,\theta)`$.
 pub fn mean_force_gw(s: &Setting) -> Result<Vector6<f64>> {
     let uu = s.wind.u();
     let cg = crate::coefficients::c_gw(s.model, s.wind.beta(), s.wind.theta())?;
     Ok(s.section.b_matrix::<f64>() * cg * (0.5 * s.section.rho() * uu * uu))
 }
 
-/// Eq. (78): $\tilde f_{b,Gw} = \tilde f_{ad,Gw} - f_{mean,Gw}$, exact (non-linear) in $a_{Gw}$.
+/// Eq. (78): $`\tilde f_{b,Gw} = \tilde f_{ad,Gw} - f_{mean,Gw}`$, exact (non-linear) in $`a_{Gw}`$.
 pub fn buffeting_force_gw<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
     let mean = mean_force_gw(s)?;
     Ok(aero_force_gw_eq73(s, a)? - mean.map(c::<D>))
 }
 
-/// $\partial\tilde f_{b,Gw}/\partial a_{Gw}$ at $a = 0$ by forward-mode AD of [`buffeting_force_gw`].
+/// $`\partial\tilde f_{b,Gw}/\partial a_{Gw}`$ at $`a = 0`$ by forward-mode AD of [`buffeting_force_gw`].
 pub fn a_b_gw_jacobian(s: &Setting) -> Result<Matrix6x3<f64>> {
     let (_, j) = jacobian::<3, 6, _>(
         |a: SVector<DualSVec64<3>, 3>| buffeting_force_gw(s, &a),
@@ -143,15 +147,17 @@ pub fn a_b_gw_jacobian(s: &Setting) -> Result<Matrix6x3<f64>> {
 }
 
 /// Eq. (90), as printed, with all admittances χ = 1:
-/// $$A_{b,Gw} = \tfrac12\rho U\begin{bmatrix}
+/// ```math
+/// A_{b,Gw} = \tfrac12\rho U\begin{bmatrix}
 /// 2BC_{Xu} & B(C'^\beta_{Xu}/\cos\theta - C_{Yv}) & B(C'^\theta_{Xu} - C_{Zw})\\
 /// 2BC_{Yv} & B(C_{Xu} + C'^\beta_{Yv}/\cos\theta - C_{Zw}\tan\theta) & BC'^\theta_{Yv}\\
 /// 2BC_{Zw} & B(C_{Yv}\tan\theta + C'^\beta_{Zw}/\cos\theta) & B(C_{Xu} + C'^\theta_{Zw})\\
 /// 2B^2C_{rXu} & B^2(C'^\beta_{rXu}/\cos\theta - C_{rYv}) & B^2(C'^\theta_{rXu} - C_{rZw})\\
 /// 2B^2C_{rYv} & B^2(C_{rXu} + C'^\beta_{rYv}/\cos\theta - C_{rZw}\tan\theta) & B^2C'^\theta_{rYv}\\
 /// 2B^2C_{rZw} & B^2(C_{rYv}\tan\theta + C'^\beta_{rZw}/\cos\theta) & B^2(C_{rXu} + C'^\theta_{rZw})
-/// \end{bmatrix}$$
-/// with $C_{Gw}$ and its derivatives from eqs (85)–(87).
+/// \end{bmatrix}
+/// ```
+/// with $`C_{Gw}`$ and its derivatives from eqs (85)–(87).
 pub fn a_b_gw_printed(s: &Setting) -> Result<Matrix6x3<f64>> {
     let j = c_gw_jet(s)?;
     Ok(a_b_gw_from_jet(s, &j))
