@@ -49,22 +49,22 @@ pub enum Command {
     /// Print the coefficients and buffeting matrices at one mean wind as JSON.
     #[command(allow_negative_numbers = true)]
     Matrices {
-        /// Local mean yaw β [deg]; wrapped into ]−180°, 180°].
+        /// Local mean yaw β (deg); wrapped into ]−180°, 180°].
         #[arg(long)]
         beta: f64,
-        /// Local mean inclination θ [deg], in ]−90°, 90°[.
+        /// Local mean inclination θ (deg), in ]−90°, 90°[.
         #[arg(long)]
         theta: f64,
-        /// Mean wind speed U [m/s].
+        /// Mean wind speed U (m/s).
         #[arg(long)]
         u: f64,
         /// Coefficient file (JSON) or built-in model name (`example`).
         #[arg(long)]
         coefficients: String,
-        /// Air density ρ [kg/m³].
+        /// Air density ρ (kg/m³).
         #[arg(long, default_value_t = DEFAULT_RHO)]
         rho: f64,
-        /// Section width B [m].
+        /// Section width B (m).
         #[arg(long, default_value_t = DEFAULT_B)]
         b: f64,
         /// Output format (JSON only, for now).

@@ -230,15 +230,15 @@ impl MeanWind {
         Self::new(b, theta_deg.to_radians(), u)
     }
 
-    /// β [rad].
+    /// β (rad).
     pub fn beta(&self) -> f64 {
         self.beta
     }
-    /// θ [rad].
+    /// θ (rad).
     pub fn theta(&self) -> f64 {
         self.theta
     }
-    /// U [m/s].
+    /// U (m/s).
     pub fn u(&self) -> f64 {
         self.u
     }

@@ -10,13 +10,13 @@ use crate::error::Result;
 use crate::formulation::{costa3d, Section, Setting};
 use crate::frames::MeanWind;
 
-/// β grid of the A_b,Gw table [deg]: every 15° over ]−180°, 180°].
+/// β grid of the A_b,Gw table (deg): every 15° over ]−180°, 180°].
 pub fn beta_grid_deg() -> Vec<f64> {
     (-11..=12).map(|k| 15.0 * k as f64).collect()
 }
-/// θ grid of the A_b,Gw table [deg].
+/// θ grid of the A_b,Gw table (deg).
 pub const THETA_GRID_DEG: [f64; 5] = [-10.0, -5.0, 0.0, 5.0, 10.0];
-/// Mean wind speed of the golden tables [m/s].
+/// Mean wind speed of the golden tables (m/s).
 pub const GOLDEN_U: f64 = 30.0;
 
 /// A number to 10 significant digits, `0` for exact zero.

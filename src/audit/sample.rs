@@ -15,9 +15,9 @@ use rand::{Rng, SeedableRng};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-/// Largest |θ| sampled [deg].
+/// Largest |θ| sampled (deg).
 pub const THETA_MAX_DEG: f64 = 80.0;
-/// Mean wind speed range [m/s].
+/// Mean wind speed range (m/s).
 pub const U_RANGE: (f64, f64) = (1.0, 80.0);
 /// Default audit seed.
 pub const DEFAULT_SEED: u64 = 20_231_109;
@@ -93,7 +93,7 @@ impl Sample {
         )
     }
 
-    /// Whether a finite change of β by up to `margin` [rad] may cross the ±180° seam of a
+    /// Whether a finite change of β by up to `margin` (rad) may cross the ±180° seam of a
     /// non-periodic model (finite-perturbation checks skip such samples).
     pub fn near_seam(&self, margin: f64) -> bool {
         !self.periodic && PI - self.wind.beta().abs() < margin

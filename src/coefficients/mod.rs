@@ -40,9 +40,9 @@ pub trait CoefficientModel: Send + Sync + std::fmt::Debug {
 pub struct Jet {
     /// $`C`$.
     pub c: Vector6<f64>,
-    /// $`C'_\beta = \partial C / \partial \beta`$ [1/rad].
+    /// $`C'_\beta = \partial C / \partial \beta`$ (1/rad).
     pub d_beta: Vector6<f64>,
-    /// $`C'_\theta = \partial C / \partial \theta`$ [1/rad].
+    /// $`C'_\theta = \partial C / \partial \theta`$ (1/rad).
     pub d_theta: Vector6<f64>,
 }
 

@@ -16,9 +16,9 @@ use crate::frames::MeanWind;
 use crate::scalar::{c, Real};
 use nalgebra::Matrix6;
 
-/// Default air density ρ [kg/m³].
+/// Default air density ρ (kg/m³).
 pub const DEFAULT_RHO: f64 = 1.25;
-/// Default deck width B [m] (the Bjørnafjord girder, thesis Table 2).
+/// Default deck width B (m) (the Bjørnafjord girder, thesis Table 2).
 pub const DEFAULT_B: f64 = 31.0;
 
 /// Air density and the reference width of the cross-section.
@@ -29,7 +29,7 @@ pub struct Section {
 }
 
 impl Section {
-    /// ρ [kg/m³] and B [m], both finite and positive.
+    /// ρ (kg/m³) and B (m), both finite and positive.
     pub fn new(rho: f64, b: f64) -> Result<Self> {
         for (name, v) in [("rho", rho), ("B", b)] {
             finite(name, v)?;
@@ -39,11 +39,11 @@ impl Section {
         }
         Ok(Self { rho, b })
     }
-    /// ρ [kg/m³].
+    /// ρ (kg/m³).
     pub fn rho(&self) -> f64 {
         self.rho
     }
-    /// B [m].
+    /// B (m).
     pub fn b(&self) -> f64 {
         self.b
     }
