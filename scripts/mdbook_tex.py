@@ -315,18 +315,19 @@ def scan_inline(text, line0=1):
 
 # ---------------------------------------------------------------- public API
 
-def find_math(text):
-    """All formulas of a chapter: list of (left, tex, right, line)."""
+def find_math(text, with_kind=False):
+    """All formulas of a chapter: list of (left, tex, right, line), or of
+    (kind, left, tex, right, line) with kind 'fence' (```math) or 'span'."""
     found = []
     for kind, block, line0 in split_blocks(text):
         if kind == "md":
             for p in scan_inline(block, line0):
                 if p[0] == "math":
                     _, left, raw, right, line, quoted = p
-                    found.append((left, clean_tex(raw, quoted), right, line))
+                    found.append(("span", left, clean_tex(raw, quoted), right, line))
         elif kind == "math":
-            found.append(("$$", block[1], "$$", line0))
-    return found
+            found.append(("fence", "$$", block[1], "$$", line0))
+    return found if with_kind else [f[1:] for f in found]
 
 
 def protect(text):
