@@ -3,7 +3,8 @@
 #
 #   bash scripts/rustdoc-katex.sh [--manifest-path PATH/Cargo.toml] [extra cargo doc args]
 #
-# Runs `cargo doc --no-deps` with docs/katex-header.html as --html-in-header,
+# Lints the maths of the crate's doc comments (check_book.py rustdoc-lint),
+# runs `cargo doc --no-deps` with docs/katex-header.html as --html-in-header,
 # then copies the vendored KaTeX (theme/katex + derivations/theme/katex/fonts)
 # and theme/skewwind-math.js into <target dir>/doc/katex/, where the header's
 # loader finds them from any page depth. Prints the doc directory on stdout
@@ -31,6 +32,9 @@ for f in "$HEADER" "$ROOT/theme/katex/katex.min.css" "$ROOT/theme/katex/katex.mi
          "$ROOT/derivations/theme/katex/fonts/KaTeX_Main-Regular.woff2"; do
     [ -f "$f" ] || { echo "rustdoc-katex: missing $f" >&2; exit 1; }
 done
+
+# rustdoc has no TeX preprocessor: reject formulas its Markdown would mangle.
+python3 "$ROOT/scripts/check_book.py" rustdoc-lint "$(dirname "$manifest")/src" >&2
 
 # Broken intra-doc links are errors: the book links into these pages.
 export RUSTDOCFLAGS="--html-in-header $HEADER -D rustdoc::broken_intra_doc_links ${SKEWWIND_EXTRA_RUSTDOCFLAGS:-}"
