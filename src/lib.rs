@@ -12,6 +12,9 @@
 //! * [`audit`] — checks, the registry, sampling and reports.
 //! * [`golden`] — the reviewed tables pinned in `golden/`.
 //!
+//! The derivations are in the book (`bash scripts/build-book.sh`, then open
+//! `docs/book/index.html`); maths render offline with KaTeX in the book and here.
+//!
 //! Sources: Costa's PhD thesis (equation numbers refer to it unless stated), Xu & Zhu's
 //! Tsing Ma paper, a consultancy's model for the Bjørnafjord crossing.
 
