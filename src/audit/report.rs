@@ -126,11 +126,16 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
         results.len() - failed - errata
     ));
     let header = "| check | equations | compares | measure | tolerance | max error | corrected | points | status |\n|---|---|---|---|---|---|---|---|---|\n";
-    let row = |r: &CheckResult| {
+    // `link`: whether the id links to its section (not inside included blocks, whose
+    // relative links would break on the including page).
+    let row = |r: &CheckResult, link: bool| {
+        let id = if link {
+            format!("[`{}`](#{})", r.check.id, anchor(r.check.id))
+        } else {
+            format!("`{}`", r.check.id)
+        };
         format!(
-            "| [`{}`](#{}) | {} | {} | {} | {:.0e} | {} | {} | {} | **{}** |\n",
-            r.check.id,
-            anchor(r.check.id),
+            "| {id} | {} | {} | {} | {:.0e} | {} | {} | {} | **{}** |\n",
             r.check.equations.join(", "),
             r.check.compares.replace('|', "\\|"),
             r.check.measure.label(),
@@ -143,7 +148,7 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
     };
     out.push_str(header);
     for r in results {
-        out.push_str(&row(r));
+        out.push_str(&row(r, true));
     }
     out.push_str("\n## Per check\n");
     for r in results {
@@ -153,7 +158,8 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
             r.check.id
         ));
         out.push_str(header);
-        out.push_str(&row(r));
+        out.push_str(&row(r, false));
+        out.push_str(&format!("<!-- ANCHOR_END: {a} -->\n"));
         let code: Vec<String> = r
             .check
             .code
@@ -172,7 +178,6 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
         if let Some(e) = r.check.erratum {
             out.push_str(&format!("Erratum: [`{}`](errata.md#{}).\n", e.id, e.id));
         }
-        out.push_str(&format!("<!-- ANCHOR_END: {a} -->\n"));
     }
     out
 }
