@@ -29,7 +29,7 @@ else
 fi
 
 echo "== preprocessor unit tests"
-python3 -m unittest discover -s scripts -p 'test_*.py'
+PYTHONDONTWRITEBYTECODE=1 python3 -m unittest discover -s scripts -p 'test_*.py'
 
 echo "== build book"
 bash scripts/build-book.sh

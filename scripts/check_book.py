@@ -37,6 +37,7 @@ import re
 import sys
 from html.parser import HTMLParser
 
+sys.dont_write_bytecode = True  # no __pycache__ in the work tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mdbook_tex  # noqa: E402
 
@@ -313,7 +314,7 @@ def main(argv):
         what = "book: %d source pages" % npages
     elif len(argv) >= 3 and argv[1] == "rustdoc-lint":
         problems, n = lint_rustdoc(argv[2:])
-        what = "rustdoc maths: %d formulas" % n
+        what = "rustdoc maths: %d $-delimited formulas linted" % n
     elif len(argv) >= 3 and argv[1] == "dom":
         minimum, label = 1, argv[2]
         rest = argv[3:]
