@@ -39,7 +39,8 @@ import sys
 PUNCT = frozenset("!\"#$%&'()*+,-./:;<=>?@[\\]^_`{|}~")
 NOMATH_DOLLAR = '<span class="nomath">$</span>'
 
-FENCE_RE = re.compile(r"^(?P<indent>[ \t]*)(?P<fence>`{3,}|~{3,})(?P<info>.*)$")
+# Fences may sit in list items (indented) and block quotes ("> ```").
+FENCE_RE = re.compile(r"^(?P<indent>[ \t]*(?:>[ \t]?)*[ \t]*)(?P<fence>`{3,}|~{3,})(?P<info>.*)$")
 # CommonMark HTML blocks: type 1 (raw until the closing tag), 2 (comment),
 # 6 (block-level tag, until a blank line), 7 (a lone complete tag on its line).
 HTML_RAW_RE = re.compile(r"^ {0,3}<(pre|script|style|textarea)(?:[\s>]|$)", re.IGNORECASE)
@@ -118,7 +119,8 @@ def split_blocks(text):
             info = m.group("info").strip()
             start = i
             i += 1
-            close = re.compile(r"^[ \t]*" + re.escape(fence[0]) + "{" + str(len(fence)) + r",}[ \t]*$")
+            close = re.compile(r"^[ \t]*(?:>[ \t]?)*[ \t]*" + re.escape(fence[0])
+                               + "{" + str(len(fence)) + r",}[ \t]*$")
             body = []
             while i < n and not close.match(lines[i].rstrip("\r\n")):
                 body.append(lines[i])
@@ -315,6 +317,19 @@ def scan_inline(text, line0=1):
 
 # ---------------------------------------------------------------- public API
 
+def fence_math_lines(indent, body):
+    """The TeX lines of a ```math fence: no blank lines, no quote markers."""
+    out = []
+    for ln in body.split("\n"):
+        if ">" in indent:
+            m = QUOTE_PREFIX_RE.match(ln)
+            ln = ln[m.end():] if m else ln
+        ln = ln.strip()
+        if ln:
+            out.append(ln)
+    return out
+
+
 def find_math(text, with_kind=False):
     """All formulas of a chapter: list of (left, tex, right, line), or of
     (kind, left, tex, right, line) with kind 'fence' (```math) or 'span'."""
@@ -326,7 +341,7 @@ def find_math(text, with_kind=False):
                     _, left, raw, right, line, quoted = p
                     found.append(("span", left, clean_tex(raw, quoted), right, line))
         elif kind == "math":
-            found.append(("fence", "$$", block[1], "$$", line0))
+            found.append(("fence", "$$", "\n".join(fence_math_lines(*block)), "$$", line0))
     return found if with_kind else [f[1:] for f in found]
 
 
@@ -345,10 +360,9 @@ def protect(text):
                         left, right = "\\" + left, "\\" + right
                     out.append(left + body + right)
         elif kind == "math":
-            indent, body = block
-            lines = [ln for ln in body.split("\n") if ln.strip()]
-            inner = "\n".join(indent + escape_tex(ln.strip("\r")) for ln in lines)
-            out.append(indent + "$$\n" + inner + "\n" + indent + "$$\n")
+            indent = block[0]
+            inner = "".join(indent + escape_tex(ln) + "\n" for ln in fence_math_lines(*block))
+            out.append(indent + "$$\n" + inner + indent + "$$\n")
         else:
             out.append(block)
     return "".join(out)

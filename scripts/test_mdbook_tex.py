@@ -64,10 +64,14 @@ class Finding(unittest.TestCase):
         self.assertEqual(self.find("`$x_1$` and $`y_1`$"), [])
         self.assertEqual(self.find("```\n$x_1$\n```\n"), [])
         self.assertEqual(self.find("~~~rust\nlet a = \"$x$\";\n~~~\n"), [])
+        self.assertEqual(self.find("> ```\n> $x_1$\n>\n> $y$\n> ```\n"), [])
 
     def test_math_fence(self):
         self.assertEqual(m.find_math("```math\na \\\\ b\n```\n", with_kind=True),
-                         [("fence", "$$", "a \\\\ b\n", "$$", 1)])
+                         [("fence", "$$", "a \\\\ b", "$$", 1)])
+        quoted = "> ```math\n> a_1 \\\\\n> b\n> ```\n"
+        self.assertEqual(m.find_math(quoted), [("$$", "a_1 \\\\\nb", "$$", 1)])
+        self.assertEqual(m.protect(quoted), "> $$\n> a\\_1 \\\\\\\\\n> b\n> $$\n")
         self.assertEqual(m.protect("```math\na_1\n\n```\n"), "$$\na\\_1\n$$\n")
 
     def test_blockquote_continuation(self):
