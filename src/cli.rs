@@ -58,7 +58,8 @@ pub enum Command {
         /// Mean wind speed U [m/s].
         #[arg(long)]
         u: f64,
-        /// Coefficient file (JSON) or built-in model name (`example`).
+        /// Coefficient file (JSON) or built-in model name: `example`, `bjornafjord-constrained`,
+        /// `bjornafjord-free`, `bjornafjord-2d`, `bjornafjord-cosine`.
         #[arg(long)]
         coefficients: String,
         /// Air density ρ [kg/m³].
@@ -71,6 +72,34 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Json)]
         format: Format,
     },
+    /// Fit the wind-tunnel data (Costa 2023 Tables 13-19) and write a coefficient file.
+    Fit {
+        /// Folder with table13_angles.csv … table19_crz.csv.
+        #[arg(long, default_value = "data/windtunnel")]
+        data: String,
+        /// The approach.
+        #[arg(long, value_enum, default_value_t = FitModel::Bivariate)]
+        model: FitModel,
+        /// `table20` (bivariate default) or `none` (free fit; the only choice for 2d, cosine).
+        #[arg(long)]
+        constraints: Option<String>,
+        /// "Max" degrees: one number, six (Cx..Crz) or, for 2d/cosine, three (Cy, Cz, Crx).
+        /// Default: constrained 3,4,4,4,4,4; free 2,2,1,1,3,4; 2d/cosine 2.
+        #[arg(long)]
+        degree: Option<String>,
+        /// Output coefficient file (JSON, schema version 2); without it only the summary.
+        #[arg(long)]
+        out: Option<String>,
+    },
+    /// Write SVG figures of the four fits over the data (coefficients vs β and vs θ).
+    PlotFits {
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: String,
+        /// Folder with the wind-tunnel CSVs.
+        #[arg(long, default_value = "data/windtunnel")]
+        data: String,
+    },
     /// Regenerate a golden table (the same text the golden tests pin).
     Table {
         /// Which table.
@@ -80,6 +109,61 @@ pub enum Command {
         #[arg(long, default_value = "example")]
         coefficients: String,
     },
+}
+
+/// The skew-wind approach of a fit (`skewwind fit --model`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FitModel {
+    /// Bivariate eq. (214) polynomials (3D approach), constrained by Table 20 or free.
+    Bivariate,
+    /// Univariate fit at β = 0 with the 2D extrapolation, eq. (211).
+    #[value(name = "2d")]
+    TwoD,
+    /// Univariate fit at β = 0 with the cosine rule, eq. (212).
+    Cosine,
+}
+
+/// Parse `--degree`: one number for every component, three (Cy, Cz, Crx; 2D and cosine
+/// fits) or six (Cx … Crz).
+fn parse_degrees(
+    spec: Option<&str>,
+    kind: crate::windtunnel::model::FitKind,
+) -> crate::Result<[u32; 6]> {
+    let mut d = kind.default_degrees();
+    let Some(spec) = spec else { return Ok(d) };
+    let vals: Vec<u32> = spec
+        .split(',')
+        .map(|s| {
+            s.trim().parse::<u32>().map_err(|_| {
+                crate::Error::Invalid(format!("--degree: \"{s}\" is not a non-negative integer"))
+            })
+        })
+        .collect::<crate::Result<_>>()?;
+    let one_d = kind.approach() != crate::windtunnel::model::Approach::Bivariate;
+    match vals.len() {
+        1 if one_d => {
+            for k in crate::windtunnel::model::TWO_D_COMPONENTS {
+                d[k] = vals[0];
+            }
+        }
+        1 => d = [vals[0]; 6],
+        3 if one_d => {
+            for (n, k) in crate::windtunnel::model::TWO_D_COMPONENTS
+                .iter()
+                .enumerate()
+            {
+                d[*k] = vals[n];
+            }
+        }
+        6 => d = [vals[0], vals[1], vals[2], vals[3], vals[4], vals[5]],
+        n => {
+            return Err(crate::Error::Invalid(format!(
+                "--degree takes 1 or 6 numbers{} (got {n})",
+                if one_d { ", or 3 for Cy, Cz, Crx" } else { "" }
+            )))
+        }
+    }
+    Ok(d)
 }
 
 /// Golden tables.
@@ -166,6 +250,56 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             });
             Ok(Outcome {
                 output: format!("{v:#}\n"),
+                success: true,
+            })
+        }
+        Command::Fit {
+            data,
+            model,
+            constraints,
+            degree,
+            out,
+        } => {
+            use crate::windtunnel::model::{fit_dataset, FitKind};
+            let kind = match (model, constraints.as_deref()) {
+                (FitModel::Bivariate, None | Some("table20")) => FitKind::Constrained,
+                (FitModel::Bivariate, Some("none")) => FitKind::Free,
+                (FitModel::TwoD, None | Some("none")) => FitKind::TwoD,
+                (FitModel::Cosine, None | Some("none")) => FitKind::Cosine,
+                (FitModel::Bivariate, Some(c)) => {
+                    return Err(crate::Error::Invalid(format!(
+                        "--constraints {c}: expected table20 or none"
+                    )))
+                }
+                (_, Some(c)) => {
+                    return Err(crate::Error::Invalid(format!(
+                        "--constraints {c}: the 2d and cosine fits are univariate at β = 0 and take no constraints (none)"
+                    )))
+                }
+            };
+            let degrees = parse_degrees(degree.as_deref(), kind)?;
+            let ds = crate::windtunnel::Dataset::load(&data)?;
+            let report = fit_dataset(&ds, kind, degrees)?;
+            let mut output = report.summary();
+            if let Some(path) = out {
+                std::fs::write(&path, report.model.to_file_text()).map_err(|source| {
+                    crate::Error::Io {
+                        path: path.clone(),
+                        source,
+                    }
+                })?;
+                output.push_str(&format!("# wrote {path}\n"));
+            }
+            Ok(Outcome {
+                output,
+                success: true,
+            })
+        }
+        Command::PlotFits { out, data } => {
+            let ds = crate::windtunnel::Dataset::load(&data)?;
+            let files = crate::windtunnel::plot::plot_all(&ds, std::path::Path::new(&out))?;
+            Ok(Outcome {
+                output: files.iter().map(|f| format!("{f}\n")).collect(),
                 success: true,
             })
         }

@@ -37,6 +37,19 @@ pub enum Error {
     /// An invalid option or parameter.
     #[error("{0}")]
     Invalid(String),
+    /// A malformed wind-tunnel data file (CSV): names the file and, where known, the
+    /// 1-based line number in the file and the column.
+    #[error("{path}{}{}: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default(), column.as_ref().map(|c| format!(", column \"{c}\"")).unwrap_or_default())]
+    DataFile {
+        path: String,
+        line: Option<usize>,
+        column: Option<String>,
+        message: String,
+    },
+    /// A coefficient fit that cannot be made: inconsistent or unknown constraints, too
+    /// few data points for the unknowns left after the constraints, a singular design.
+    #[error("fit of {component}: {message}")]
+    Fit { component: String, message: String },
     /// I/O with a path for context.
     #[error("{path}: {source}")]
     Io {

@@ -23,5 +23,6 @@ pub mod formulation;
 pub mod frames;
 pub mod golden;
 pub mod scalar;
+pub mod windtunnel;
 
 pub use error::{Error, Result};

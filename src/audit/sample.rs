@@ -127,6 +127,19 @@ impl SampleSet {
                 k += 1;
             }
         }
+        // The Table 20 fit of the Bjørnafjord data (issue 5), extended by eq. (213): periodic
+        // and C¹, but only piecewise C² (joins at β = 0, ±90°, 180°), so it is sampled away
+        // from those joins, beyond the finite checks' perturbation margin.
+        let fitted = crate::coefficients::load("bjornafjord-constrained")?;
+        for beta_deg in [30.0, 120.0, -60.0, -150.0] {
+            for theta_deg in [0.0, 5.0] {
+                samples.push(Sample::with_model(
+                    MeanWind::new(f64::to_radians(beta_deg), f64::to_radians(theta_deg), 30.0)?,
+                    fitted.clone(),
+                    true,
+                ));
+            }
+        }
         for u in [U_RANGE.0, U_RANGE.1] {
             samples.push(Sample::trig(0.3, 0.2, u, seed.wrapping_add(k))?);
             k += 1;

@@ -139,11 +139,34 @@ pub fn gw_derivatives_eq85_87(beta: f64, theta: f64, ls: &Jet) -> Jet {
     }
 }
 
-/// Resolve a model name or path: a JSON file path (see [`polynomial`] for the schema)
-/// or the name of a built-in model.
+/// Resolve a model name or path: a JSON file path (see [`polynomial`] for the schema,
+/// versions 1 and 2) or the name of a built-in model: `example`, or the wind-tunnel fits
+/// `bjornafjord-constrained`, `bjornafjord-free`, `bjornafjord-2d`, `bjornafjord-cosine`
+/// ([`crate::windtunnel::model`]).
 pub fn load(spec: &str) -> Result<std::sync::Arc<dyn DynModel>> {
-    match spec {
-        "example" => Ok(std::sync::Arc::new(Polynomial::example()?)),
-        _ => Ok(std::sync::Arc::new(Polynomial::from_file(spec)?)),
+    if spec == "example" {
+        return Ok(std::sync::Arc::new(Polynomial::example()?));
     }
+    if let Some(m) = crate::windtunnel::model::builtin(spec) {
+        return Ok(std::sync::Arc::new(m?));
+    }
+    let text = std::fs::read_to_string(spec).map_err(|source| crate::error::Error::Io {
+        path: spec.to_string(),
+        source,
+    })?;
+    from_json_str(&text, spec)
+}
+
+/// A coefficient file's model from its text, version 1 or 2; `origin` names it.
+pub fn from_json_str(text: &str, origin: &str) -> Result<std::sync::Arc<dyn DynModel>> {
+    let version = match serde_json::from_str::<serde_json::Value>(text) {
+        Ok(root) => polynomial::file_version(&root, origin)?,
+        Err(_) => 1, // let the parser report the JSON error
+    };
+    Ok(match version {
+        2 => std::sync::Arc::new(crate::windtunnel::model::FittedModel::from_json_str(
+            text, origin,
+        )?),
+        _ => std::sync::Arc::new(Polynomial::from_json_str(text, origin)?),
+    })
 }

@@ -10,6 +10,11 @@
 //!  "components": {"Cx": [[i, j, c], ...], "Cy": [...], "Cz": [...],
 //!                 "Crx": [...], "Cry": [...], "Crz": [...]}}
 //! ```
+//! This is **version 1** (no `version` key, or `"version": 1`). Version 2 — fitted models
+//! that carry the eq. (213) symmetry extension or the 1D curves of the 2D and cosine-rule
+//! approaches — is documented in [`crate::windtunnel::model`]; [`file_version`] tells them
+//! apart and [`crate::coefficients::load`] reads both.
+//!
 //! `system` must be `"Ls"`. Unknown keys, a missing component, a repeated `(i, j)` in one
 //! component, a non-integer or negative power, or a non-finite coefficient are errors
 //! that name the problem.
@@ -103,10 +108,18 @@ impl Polynomial {
             .as_object()
             .ok_or_else(|| err("the top level must be a JSON object".into()))?;
         for key in obj.keys() {
-            if key != "system" && key != "components" {
+            if key != "system" && key != "components" && key != "version" {
                 return Err(err(format!(
                     "unknown key \"{key}\" (expected \"system\" and \"components\")"
                 )));
+            }
+        }
+        match file_version(&root, origin)? {
+            1 => {}
+            v => {
+                return Err(err(format!(
+                    "version {v} is not a plain polynomial file: load it with coefficients::load"
+                )))
             }
         }
         match obj.get("system") {
@@ -121,58 +134,8 @@ impl Polynomial {
         }
         let comps = obj
             .get("components")
-            .ok_or_else(|| err("missing key \"components\"".into()))?
-            .as_object()
-            .ok_or_else(|| err("\"components\" must be an object".into()))?;
-        for key in comps.keys() {
-            if !COMPONENTS.contains(&key.as_str()) {
-                return Err(err(format!(
-                    "unknown component \"{key}\" (expected {})",
-                    COMPONENTS.join(", ")
-                )));
-            }
-        }
-        let mut terms: [Vec<Term>; 6] = Default::default();
-        for (k, name) in COMPONENTS.iter().enumerate() {
-            let list = comps
-                .get(*name)
-                .ok_or_else(|| err(format!("missing component \"{name}\"")))?
-                .as_array()
-                .ok_or_else(|| err(format!("{name} must be an array of [i, j, c] triples")))?;
-            let mut seen = BTreeSet::new();
-            for (n, entry) in list.iter().enumerate() {
-                let at = format!("{name}[{n}]");
-                let triple = entry.as_array().filter(|a| a.len() == 3).ok_or_else(|| {
-                    err(format!("{at} must be an array [i, j, c] of three numbers"))
-                })?;
-                let power = |v: &Value, which: &str| -> Result<u32> {
-                    match v.as_u64() {
-                        Some(p) if p <= 64 => Ok(p as u32),
-                        Some(p) => Err(err(format!(
-                            "{at}: power {which} = {p} is unreasonably large (max 64)"
-                        ))),
-                        None => Err(err(format!(
-                            "{at}: power {which} = {v} must be a non-negative integer"
-                        ))),
-                    }
-                };
-                let i = power(&triple[0], "i")?;
-                let j = power(&triple[1], "j")?;
-                let c = triple[2]
-                    .as_f64()
-                    .filter(|c| c.is_finite())
-                    .ok_or_else(|| {
-                        err(format!(
-                            "{at}: coefficient {} must be a finite number",
-                            triple[2]
-                        ))
-                    })?;
-                if !seen.insert((i, j)) {
-                    return Err(err(format!("{name}: term (i, j) = ({i}, {j}) is repeated")));
-                }
-                terms[k].push(Term { i, j, c });
-            }
-        }
+            .ok_or_else(|| err("missing key \"components\"".into()))?;
+        let terms = parse_terms(comps, origin)?;
         Self::new(origin, terms)
     }
 
@@ -188,6 +151,84 @@ impl Polynomial {
         }
         serde_json::json!({"system": "Ls", "components": comps})
     }
+}
+
+/// The schema version of a parsed coefficient file: 1 without a `version` key, else its
+/// value, which must be 1 or 2.
+pub fn file_version(root: &Value, origin: &str) -> Result<u32> {
+    match root.get("version") {
+        None => Ok(1),
+        Some(v) => match v.as_u64() {
+            Some(n @ (1 | 2)) => Ok(n as u32),
+            _ => Err(Error::CoefficientFile {
+                path: origin.to_string(),
+                message: format!("\"version\" {v} is not supported (1 or 2)"),
+            }),
+        },
+    }
+}
+
+/// Parse a `"components"` block (`{"Cx": [[i, j, c], ...], ...}`, all six required) —
+/// shared by schema versions 1 and 2; `origin` names the file in errors.
+pub fn parse_terms(comps: &Value, origin: &str) -> Result<[Vec<Term>; 6]> {
+    let err = |message: String| Error::CoefficientFile {
+        path: origin.to_string(),
+        message,
+    };
+    let comps = comps
+        .as_object()
+        .ok_or_else(|| err("\"components\" must be an object".into()))?;
+    for key in comps.keys() {
+        if !COMPONENTS.contains(&key.as_str()) {
+            return Err(err(format!(
+                "unknown component \"{key}\" (expected {})",
+                COMPONENTS.join(", ")
+            )));
+        }
+    }
+    let mut terms: [Vec<Term>; 6] = Default::default();
+    for (k, name) in COMPONENTS.iter().enumerate() {
+        let list = comps
+            .get(*name)
+            .ok_or_else(|| err(format!("missing component \"{name}\"")))?
+            .as_array()
+            .ok_or_else(|| err(format!("{name} must be an array of [i, j, c] triples")))?;
+        let mut seen = BTreeSet::new();
+        for (n, entry) in list.iter().enumerate() {
+            let at = format!("{name}[{n}]");
+            let triple = entry
+                .as_array()
+                .filter(|a| a.len() == 3)
+                .ok_or_else(|| err(format!("{at} must be an array [i, j, c] of three numbers")))?;
+            let power = |v: &Value, which: &str| -> Result<u32> {
+                match v.as_u64() {
+                    Some(p) if p <= 64 => Ok(p as u32),
+                    Some(p) => Err(err(format!(
+                        "{at}: power {which} = {p} is unreasonably large (max 64)"
+                    ))),
+                    None => Err(err(format!(
+                        "{at}: power {which} = {v} must be a non-negative integer"
+                    ))),
+                }
+            };
+            let i = power(&triple[0], "i")?;
+            let j = power(&triple[1], "j")?;
+            let c = triple[2]
+                .as_f64()
+                .filter(|c| c.is_finite())
+                .ok_or_else(|| {
+                    err(format!(
+                        "{at}: coefficient {} must be a finite number",
+                        triple[2]
+                    ))
+                })?;
+            if !seen.insert((i, j)) {
+                return Err(err(format!("{name}: term (i, j) = ({i}, {j}) is repeated")));
+            }
+            terms[k].push(Term { i, j, c });
+        }
+    }
+    Ok(terms)
 }
 
 impl CoefficientModel for Polynomial {

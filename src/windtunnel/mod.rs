@@ -1,0 +1,398 @@
+//! The Bjørnafjord section-model tests (Costa 2023, Ch. 5): data, angles, fits.
+//!
+//! * this module — loading Tables 13–19 from `data/windtunnel/*.csv` with errors that name
+//!   the file, the line and the column;
+//! * [`angles`] — eqs (202)–(205) and (210): the rig's (β_rx0, rx) → (β, θ), θ_yz, U_yz;
+//! * [`fit`] — free and equality-constrained least squares of eq. (214) polynomials
+//!   (Table 20), and the univariate β = 0 fits of the 2D and cosine-rule approaches;
+//! * [`symmetry`] — eq. (213), the extension from β ∈ [0°, 90°] to ]−180°, 180°];
+//! * [`model`] — the fitted models ([`model::FittedModel`]: bivariate, 2D, cosine rule)
+//!   as [`crate::coefficients::CoefficientModel`]s, and their JSON files (schema v2);
+//! * [`plot`] — SVG figures of the fits over the data.
+//!
+//! The maths and every choice that is ours: `derivations/windtunnel-fits.md`.
+
+pub mod angles;
+pub mod fit;
+pub mod model;
+pub mod plot;
+pub mod symmetry;
+pub mod tables;
+
+use crate::coefficients::COMPONENTS;
+use crate::error::{Error, Result};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The angle table and the six coefficient tables: (file name, thesis table number).
+pub const TABLE_FILES: [(&str, u32); 7] = [
+    ("table13_angles.csv", 13),
+    ("table14_cx.csv", 14),
+    ("table15_cy.csv", 15),
+    ("table16_cz.csv", 16),
+    ("table17_crx.csv", 17),
+    ("table18_cry.csv", 18),
+    ("table19_crz.csv", 19),
+];
+
+/// One test of the rig, from Table 13.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TestAngles {
+    /// Test number (the transcriber's numbering, see `data/windtunnel/README.md`).
+    pub test: u32,
+    /// Initial yaw of the rig β_{rx=0} [deg].
+    pub beta_rx0_deg: f64,
+    /// Rotation of the girder about its x axis rx [deg].
+    pub rx_deg: f64,
+    /// β as printed in Table 13 [deg] (2 decimals).
+    pub beta_printed_deg: f64,
+    /// θ as printed in Table 13 [deg] (2 decimals).
+    pub theta_printed_deg: f64,
+}
+
+impl TestAngles {
+    /// β and θ [rad] by eqs (202)–(203) from the rig angles (not the rounded print).
+    pub fn beta_theta(&self) -> (f64, f64) {
+        angles::beta_theta_from_rig(self.beta_rx0_deg.to_radians(), self.rx_deg.to_radians())
+    }
+}
+
+/// One measured coefficient value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured {
+    /// The value as printed.
+    pub value: f64,
+    /// The printed cell carries `*` (forced to 0 by symmetry at β = 0).
+    pub forced_zero: bool,
+}
+
+/// Tables 13–19 joined on the test number, in the order of Table 13's rows.
+#[derive(Clone, Debug)]
+pub struct Dataset {
+    /// The folder it was read from.
+    pub dir: PathBuf,
+    /// Table 13.
+    pub tests: Vec<TestAngles>,
+    /// Tables 14–19: `values[k][n]` is component `k` (Cx … Crz) at `tests[n]`.
+    pub values: [Vec<Measured>; 6],
+}
+
+impl Dataset {
+    /// β and θ [rad] of every test by eqs (202)–(203).
+    pub fn angles(&self) -> Vec<(f64, f64)> {
+        self.tests.iter().map(TestAngles::beta_theta).collect()
+    }
+
+    /// The values of component `k` (0 = Cx … 5 = Crz).
+    pub fn component(&self, k: usize) -> Vec<f64> {
+        self.values[k].iter().map(|m| m.value).collect()
+    }
+
+    /// Indices of the tests at β = 0 (β_rx0 = 0), the only data of the 2D and cosine fits.
+    pub fn beta_zero(&self) -> Vec<usize> {
+        (0..self.tests.len())
+            .filter(|&n| self.tests[n].beta_rx0_deg == 0.0)
+            .collect()
+    }
+
+    /// Read `dir/table13_angles.csv` … `dir/table19_crz.csv`.
+    pub fn load(dir: impl AsRef<Path>) -> Result<Self> {
+        let dir = dir.as_ref();
+        let read = |name: &str| -> Result<(String, String)> {
+            let path = dir.join(name);
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(&path).map_err(|source| Error::Io {
+                path: shown.clone(),
+                source,
+            })?;
+            Ok((shown, text))
+        };
+        let (p13, t13) = read(TABLE_FILES[0].0)?;
+        let tests = parse_angles(&t13, &p13)?;
+        let mut values: [Vec<Measured>; 6] = Default::default();
+        for k in 0..6 {
+            let (p, t) = read(TABLE_FILES[k + 1].0)?;
+            values[k] = parse_coefficient(&t, &p, &tests)?;
+        }
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            tests,
+            values,
+        })
+    }
+
+    /// The data shipped in `data/windtunnel/`, embedded at compile time.
+    pub fn embedded() -> Result<Self> {
+        const T: [&str; 7] = [
+            include_str!("../../data/windtunnel/table13_angles.csv"),
+            include_str!("../../data/windtunnel/table14_cx.csv"),
+            include_str!("../../data/windtunnel/table15_cy.csv"),
+            include_str!("../../data/windtunnel/table16_cz.csv"),
+            include_str!("../../data/windtunnel/table17_crx.csv"),
+            include_str!("../../data/windtunnel/table18_cry.csv"),
+            include_str!("../../data/windtunnel/table19_crz.csv"),
+        ];
+        let name = |k: usize| format!("data/windtunnel/{}", TABLE_FILES[k].0);
+        let tests = parse_angles(T[0], &name(0))?;
+        let mut values: [Vec<Measured>; 6] = Default::default();
+        for k in 0..6 {
+            values[k] = parse_coefficient(T[k + 1], &name(k + 1), &tests)?;
+        }
+        Ok(Self {
+            dir: PathBuf::from("data/windtunnel"),
+            tests,
+            values,
+        })
+    }
+}
+
+/// A data row: its 1-based line number in the file and its cells by column name.
+struct Row<'a> {
+    line: usize,
+    cells: BTreeMap<&'a str, &'a str>,
+}
+
+fn data_err(path: &str, line: Option<usize>, column: Option<&str>, message: String) -> Error {
+    Error::DataFile {
+        path: path.to_string(),
+        line,
+        column: column.map(str::to_string),
+        message,
+    }
+}
+
+/// Split a CSV text into rows: `#` lines are comments, the first other line is the header
+/// and must contain `required`; every data row must have as many cells as the header.
+/// The files are plain (no quoting), so this is a strict hand parser: it can say exactly
+/// which line and column is wrong.
+fn rows<'a>(text: &'a str, path: &str, required: &[&str]) -> Result<Vec<Row<'a>>> {
+    let mut header: Option<(usize, Vec<&str>)> = None;
+    let mut out = Vec::new();
+    for (n, raw) in text.lines().enumerate() {
+        let line = n + 1;
+        let l = raw.trim_end_matches('\r');
+        if l.trim_start().starts_with('#') {
+            continue;
+        }
+        if l.trim().is_empty() {
+            // Blank lines (e.g. a trailing newline) carry nothing.
+            continue;
+        }
+        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
+        if l.contains('"') {
+            return Err(data_err(
+                path,
+                Some(line),
+                None,
+                "quoted cells are not supported in the wind-tunnel tables".into(),
+            ));
+        }
+        match &header {
+            None => {
+                for name in required {
+                    if !cells.contains(name) {
+                        return Err(data_err(
+                            path,
+                            Some(line),
+                            Some(name),
+                            format!(
+                                "missing column in the header (found: {}; expected: {})",
+                                cells.join(","),
+                                required.join(",")
+                            ),
+                        ));
+                    }
+                }
+                let mut seen = std::collections::BTreeSet::new();
+                for c in &cells {
+                    if !seen.insert(*c) {
+                        return Err(data_err(
+                            path,
+                            Some(line),
+                            Some(c),
+                            "column appears twice in the header".into(),
+                        ));
+                    }
+                }
+                header = Some((line, cells));
+            }
+            Some((_, names)) => {
+                if cells.len() != names.len() {
+                    let column = names.get(cells.len().min(names.len() - 1)).copied();
+                    return Err(data_err(
+                        path,
+                        Some(line),
+                        column,
+                        format!(
+                            "row has {} cells but the header has {} (truncated or malformed row)",
+                            cells.len(),
+                            names.len()
+                        ),
+                    ));
+                }
+                out.push(Row {
+                    line,
+                    cells: names.iter().copied().zip(cells).collect(),
+                });
+            }
+        }
+    }
+    if header.is_none() {
+        return Err(data_err(
+            path,
+            None,
+            None,
+            "no header line (the file is empty or only comments)".into(),
+        ));
+    }
+    if out.is_empty() {
+        return Err(data_err(path, None, None, "no data rows".into()));
+    }
+    Ok(out)
+}
+
+fn num(path: &str, row: &Row, column: &str) -> Result<f64> {
+    let s = row.cells[column];
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(data_err(
+            path,
+            Some(row.line),
+            Some(column),
+            format!("\"{s}\" is not a finite number"),
+        )),
+    }
+}
+
+fn test_no(path: &str, row: &Row) -> Result<u32> {
+    let s = row.cells["test"];
+    s.parse::<u32>().map_err(|_| {
+        data_err(
+            path,
+            Some(row.line),
+            Some("test"),
+            format!("\"{s}\" is not a test number (a non-negative integer)"),
+        )
+    })
+}
+
+/// Parse `table13_angles.csv`.
+pub fn parse_angles(text: &str, path: &str) -> Result<Vec<TestAngles>> {
+    let cols = ["test", "beta_rx0_deg", "rx_deg", "beta_deg", "theta_deg"];
+    let mut seen = BTreeMap::new();
+    let mut out = Vec::new();
+    for row in rows(text, path, &cols)? {
+        let t = TestAngles {
+            test: test_no(path, &row)?,
+            beta_rx0_deg: num(path, &row, "beta_rx0_deg")?,
+            rx_deg: num(path, &row, "rx_deg")?,
+            beta_printed_deg: num(path, &row, "beta_deg")?,
+            theta_printed_deg: num(path, &row, "theta_deg")?,
+        };
+        for (c, v) in [("beta_rx0_deg", t.beta_rx0_deg), ("rx_deg", t.rx_deg)] {
+            if v.abs() >= 90.0 {
+                return Err(data_err(
+                    path,
+                    Some(row.line),
+                    Some(c),
+                    format!("{v}° is outside ]-90°, 90°[, where eqs (202)-(203) hold"),
+                ));
+            }
+        }
+        if let Some(first) = seen.insert(t.test, row.line) {
+            return Err(data_err(
+                path,
+                Some(row.line),
+                Some("test"),
+                format!("test {} repeats line {first}", t.test),
+            ));
+        }
+        out.push(t);
+    }
+    Ok(out)
+}
+
+/// Parse one of `table14_cx.csv` … `table19_crz.csv` against the tests of Table 13.
+pub fn parse_coefficient(text: &str, path: &str, tests: &[TestAngles]) -> Result<Vec<Measured>> {
+    let cols = ["test", "beta_rx0_deg", "rx_deg", "value", "forced_zero"];
+    let mut by_test: BTreeMap<u32, Measured> = BTreeMap::new();
+    for row in rows(text, path, &cols)? {
+        let test = test_no(path, &row)?;
+        let Some(angles) = tests.iter().find(|t| t.test == test) else {
+            return Err(data_err(
+                path,
+                Some(row.line),
+                Some("test"),
+                format!("test {test} is not in Table 13 (table13_angles.csv)"),
+            ));
+        };
+        for (c, v) in [
+            ("beta_rx0_deg", angles.beta_rx0_deg),
+            ("rx_deg", angles.rx_deg),
+        ] {
+            let here = num(path, &row, c)?;
+            if here != v {
+                return Err(data_err(
+                    path,
+                    Some(row.line),
+                    Some(c),
+                    format!("{here} disagrees with Table 13's {v} for test {test}"),
+                ));
+            }
+        }
+        let value = num(path, &row, "value")?;
+        let forced_zero = match row.cells["forced_zero"] {
+            "true" => true,
+            "false" => false,
+            s => {
+                return Err(data_err(
+                    path,
+                    Some(row.line),
+                    Some("forced_zero"),
+                    format!("\"{s}\" is not true or false"),
+                ))
+            }
+        };
+        if forced_zero && value != 0.0 {
+            return Err(data_err(
+                path,
+                Some(row.line),
+                Some("value"),
+                format!("{value} is marked forced_zero but is not 0"),
+            ));
+        }
+        if by_test
+            .insert(test, Measured { value, forced_zero })
+            .is_some()
+        {
+            return Err(data_err(
+                path,
+                Some(row.line),
+                Some("test"),
+                format!("test {test} appears twice"),
+            ));
+        }
+    }
+    let missing: Vec<String> = tests
+        .iter()
+        .filter(|t| !by_test.contains_key(&t.test))
+        .map(|t| t.test.to_string())
+        .collect();
+    if !missing.is_empty() {
+        return Err(data_err(
+            path,
+            None,
+            Some("test"),
+            format!(
+                "truncated: no row for test(s) {} of Table 13",
+                missing.join(", ")
+            ),
+        ));
+    }
+    Ok(tests.iter().map(|t| by_test[&t.test]).collect())
+}
+
+/// The component name of coefficient table `k` (0 = Cx).
+pub fn component_name(k: usize) -> &'static str {
+    COMPONENTS[k]
+}

@@ -1,0 +1,286 @@
+//! Issue 5, items 2–5 and 7: Table 13 reproduced, the fits, their constraints and
+//! smoothness, the models by name, the coefficient-file schema, the golden tables.
+
+use skewwind::coefficients::{self, CoefficientModel, DynModel, Polynomial};
+use skewwind::windtunnel::fit::{fit_polynomial, Degree, TABLE20_MAP};
+use skewwind::windtunnel::model::{fit_dataset, FitKind, FittedModel};
+use skewwind::windtunnel::{tables, Dataset};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+fn data() -> Dataset {
+    Dataset::load(concat!(env!("CARGO_MANIFEST_DIR"), "/data/windtunnel")).unwrap()
+}
+
+macro_rules! golden {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({
+            snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/golden"),
+            prepend_module_to_snapshot => false,
+        }, {
+            insta::assert_snapshot!($name, $text);
+        });
+    };
+}
+
+#[test]
+fn table13_is_reproduced_within_its_rounding() {
+    let (text, worst) = tables::table13(&data());
+    // 2 decimals printed: every value within half a unit of the last place.
+    assert!(worst <= 0.005 + 1e-12, "largest deviation {worst}°");
+    println!("largest Table 13 deviation: {worst:.6}°");
+    let d = data();
+    for t in &d.tests {
+        let (b, th) = t.beta_theta();
+        let ty = skewwind::windtunnel::angles::theta_yz_printed(b, th).unwrap();
+        assert!(
+            (ty + t.rx_deg.to_radians()).abs() < 1e-14,
+            "eq 205 vs eq 204"
+        );
+    }
+    golden!("windtunnel_table13", text);
+}
+
+#[test]
+fn fitted_coefficients_and_r2_golden() {
+    golden!("windtunnel_fits", tables::fits(&data()).unwrap());
+}
+
+#[test]
+fn shipped_coefficient_files_are_the_fits() {
+    let d = data();
+    for kind in FitKind::ALL {
+        let fresh = fit_dataset(&d, kind, kind.default_degrees()).unwrap().model;
+        let shipped = skewwind::windtunnel::model::builtin(kind.builtin_name())
+            .unwrap()
+            .unwrap();
+        for k in 0..6 {
+            let (a, b) = (fresh.terms(k), shipped.terms(k));
+            assert_eq!(a.len(), b.len());
+            for (x, y) in a.iter().zip(b) {
+                assert_eq!((x.i, x.j), (y.i, y.j));
+                assert!(
+                    (x.c - y.c).abs() <= 1e-12 * (1.0 + y.c.abs()),
+                    "{}: regenerate with `skewwind fit` ({} vs {})",
+                    kind.builtin_name(),
+                    x.c,
+                    y.c
+                );
+            }
+        }
+        // And the file text round-trips (to 1 ulp: serde_json's default float parser).
+        let again =
+            FittedModel::from_json_str(&shipped.to_file_text(), kind.builtin_name()).unwrap();
+        assert_eq!(again.fit_info(), shipped.fit_info());
+        for k in 0..6 {
+            for (x, y) in again.terms(k).iter().zip(shipped.terms(k)) {
+                assert!((x.c - y.c).abs() <= 4.0 * f64::EPSILON * y.c.abs());
+            }
+        }
+    }
+}
+
+/// β* ∈ [0, 90°] grid and θ ∈ [−90°, 90°] grid.
+fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+        .collect()
+}
+
+#[test]
+fn every_table20_constraint_holds_to_1e12() {
+    let m = coefficients::load("bjornafjord-constrained").unwrap();
+    let tol = 1e-12;
+    let betas = grid(0.0, FRAC_PI_2, 18);
+    let thetas = grid(-FRAC_PI_2, FRAC_PI_2, 36);
+    for (k, cons) in TABLE20_MAP.iter().enumerate() {
+        for &no in *cons {
+            let mut worst = 0.0_f64;
+            let mut check = |v: f64| worst = worst.max(v.abs());
+            match no {
+                1 | 2 | 8 | 9 => {
+                    let b = if no == 1 || no == 8 { 0.0 } else { FRAC_PI_2 };
+                    for &t in &thetas {
+                        let j = m.jet(b, t).unwrap();
+                        check(if no <= 2 { j.c[k] } else { j.d_beta[k] });
+                    }
+                }
+                3 => check(m.value(FRAC_PI_2, 0.0).unwrap()[k]),
+                10 => check(m.jet(FRAC_PI_2, 0.0).unwrap().d_beta[k]),
+                4..=7 => {
+                    let (t, v) = match no {
+                        4 => (-FRAC_PI_2, 0.0),
+                        5 => (FRAC_PI_2, 0.0),
+                        6 => (-FRAC_PI_2, -1.9),
+                        _ => (FRAC_PI_2, 1.9),
+                    };
+                    for &b in &betas {
+                        check(m.value(b, t).unwrap()[k] - v);
+                    }
+                }
+                _ => unreachable!(),
+            }
+            assert!(
+                worst <= tol,
+                "{} constraint {no}: {worst:e}",
+                coefficients::COMPONENTS[k]
+            );
+        }
+    }
+}
+
+/// The largest jump of value and of ∂/∂β across β0 over θ ∈ [−20°, 20°].
+fn jumps(m: &dyn DynModel, beta0: f64) -> (f64, f64) {
+    let h = 1e-9;
+    let (mut dv, mut dd) = (0.0_f64, 0.0_f64);
+    for t in grid(-0.35, 0.35, 14) {
+        let wrap = |b: f64| if b > PI { b - 2.0 * PI } else { b };
+        let a = m.jet(wrap(beta0 - h), t).unwrap();
+        let b = m.jet(wrap(beta0 + h), t).unwrap();
+        dv = dv.max((a.c - b.c).amax());
+        dd = dd.max((a.d_beta - b.d_beta).amax());
+    }
+    (dv, dd)
+}
+
+#[test]
+fn extended_fits_are_c1_across_0_90_and_180() {
+    for name in ["bjornafjord-constrained", "bjornafjord-cosine"] {
+        let m = coefficients::load(name).unwrap();
+        for b0 in [0.0, FRAC_PI_2, -FRAC_PI_2, PI] {
+            let (dv, dd) = jumps(m.as_ref(), b0);
+            // C⁰: jumps O(h); C¹: derivative jumps O(h·C'') — both tiny.
+            assert!(dv < 1e-7 && dd < 1e-6, "{name} at β = {b0}: {dv:e} {dd:e}");
+        }
+    }
+    // The free fits are not: Cy(90°, θ) ≠ 0 flips sign across 90° (the thesis' remark).
+    let free = coefficients::load("bjornafjord-free").unwrap();
+    let (dv, _) = jumps(free.as_ref(), FRAC_PI_2);
+    assert!(dv > 1e-3, "free fit unexpectedly continuous at 90°: {dv}");
+}
+
+#[test]
+fn two_d_model_is_singular_at_90_with_theta_but_not_at_theta_0() {
+    let m = coefficients::load("bjornafjord-2d").unwrap();
+    for b in [FRAC_PI_2, -FRAC_PI_2] {
+        let e = m.jet(b, 0.05).unwrap_err().to_string();
+        assert!(e.contains("singular at β = ±90° with θ ≠ 0"), "{e}");
+        let j = m.jet(b, 0.0).unwrap();
+        assert_eq!(j.c.amax(), 0.0);
+    }
+    // Off the line it is eq. 211 with eq. 205's θ_yz.
+    let (b, t) = (0.7_f64, 0.04_f64);
+    let v = m.value(b, t).unwrap();
+    let ty = skewwind::windtunnel::angles::theta_yz_printed(b, t).unwrap();
+    let q = skewwind::windtunnel::angles::u_yz_ratio_printed(b, t).powi(2);
+    let fm = FittedModel::from_json_str(
+        include_str!("../data/coefficients/bjornafjord-2d.json"),
+        "2d",
+    )
+    .unwrap();
+    let cz: f64 = fm.terms(2).iter().map(|x| x.c * ty.powi(x.j as i32)).sum();
+    assert!((v[2] - cz * q).abs() < 1e-14);
+    assert_eq!((v[0], v[4], v[5]), (0.0, 0.0, 0.0));
+}
+
+#[test]
+fn models_by_name_and_by_file() {
+    for kind in FitKind::ALL {
+        let m = coefficients::load(kind.builtin_name()).unwrap();
+        assert_eq!(m.model_name(), kind.builtin_name());
+        assert!(m.value(0.3, 0.02).unwrap().iter().all(|v| v.is_finite()));
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/coefficients/").to_string()
+            + kind.builtin_name()
+            + ".json";
+        let f = coefficients::load(&path).unwrap();
+        assert_eq!(f.value(2.0, -0.1).unwrap(), m.value(2.0, -0.1).unwrap());
+    }
+    // Version 1 files stay valid, explicitly or implicitly.
+    let ex = Polynomial::example().unwrap();
+    let mut v1 = ex.to_json();
+    v1["version"] = serde_json::json!(1);
+    let m = coefficients::from_json_str(&v1.to_string(), "v1").unwrap();
+    assert_eq!(m.value(0.4, 0.1).unwrap(), ex.c_ls(0.4, 0.1).unwrap());
+    assert!(coefficients::load("example").is_ok());
+}
+
+#[test]
+fn schema_v2_rejects_malformations_by_name() {
+    let good = include_str!("../data/coefficients/bjornafjord-cosine.json");
+    let err = |edit: &dyn Fn(&mut serde_json::Value)| {
+        let mut v: serde_json::Value = serde_json::from_str(good).unwrap();
+        edit(&mut v);
+        coefficients::from_json_str(&v.to_string(), "f.json")
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(err(&|v| v["version"] = 3.into()).contains("not supported"));
+    assert!(err(&|v| v["model"] = "spline".into()).contains("\"model\""));
+    assert!(err(&|v| v["symmetry"] = "yes".into()).contains("\"symmetry\""));
+    assert!(err(&|v| v["extra"] = 1.into()).contains("unknown key \"extra\""));
+    assert!(err(&|v| v["curves"]["Cx"] = serde_json::json!([])).contains("unknown curve \"Cx\""));
+    assert!(err(&|v| {
+        v.as_object_mut().unwrap().remove("curves");
+    })
+    .contains("missing key \"curves\""));
+    assert!(err(&|v| v["curves"]["Cy"][0] = serde_json::json!([0, 1, 2])).contains("two numbers"));
+    assert!(err(&|v| v["components"] = serde_json::json!({})).contains("belongs to bivariate"));
+    let biv = include_str!("../data/coefficients/bjornafjord-free.json");
+    let mut v: serde_json::Value = serde_json::from_str(biv).unwrap();
+    v["components"]["Cz"][0] = serde_json::json!([0, 0, "x"]);
+    let e = coefficients::from_json_str(&v.to_string(), "f.json")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("Cz[0]") && e.contains("finite number"), "{e}");
+}
+
+#[test]
+fn bad_fits_are_clear_errors() {
+    let d = data();
+    // Under-determined: only the β = 0 points for a bivariate degree-4 fit.
+    let idx = d.beta_zero();
+    let pts: Vec<(f64, f64)> = idx.iter().map(|&n| d.angles()[n]).collect();
+    let y: Vec<f64> = idx.iter().map(|&n| d.values[2][n].value).collect();
+    let e = fit_polynomial("Cz", &pts, &y, Degree::max(4), TABLE20_MAP[2])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("fit of Cz: under-determined: 5 data points"),
+        "{e}"
+    );
+    // Enough points in number but not in β: a data-blind direction.
+    let pts: Vec<(f64, f64)> = (0..30).map(|n| (0.0, 0.001 * n as f64)).collect();
+    let y = vec![0.0; 30];
+    let e = fit_polynomial("Cy", &pts, &y, Degree::max(2), &[])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("under-determined"), "{e}");
+    // Inconsistent: Cz's flat-plate values with Cx's zeros at θ = ±90°.
+    let all = d.angles();
+    let e = fit_polynomial("Cz", &all, &d.component(2), Degree::max(4), &[4, 5, 6, 7])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("inconsistent constraints: 4 (") && e.contains("7 ("),
+        "{e}"
+    );
+    // The CLI: degree too high for the data.
+    let e = fit_dataset(&d, FitKind::Free, [6; 6])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("under-determined: 30 data points for 49 unknowns"),
+        "{e}"
+    );
+}
+
+#[test]
+fn r2_of_the_fitted_points_matches_the_models() {
+    let d = data();
+    for kind in [FitKind::Constrained, FitKind::Free] {
+        let rep = fit_dataset(&d, kind, kind.default_degrees()).unwrap();
+        for (k, f) in rep.fits.iter().enumerate() {
+            assert!((f.r2 - rep.r2[k]).abs() < 1e-12);
+            assert!(f.r2 > 0.5, "{:?} {} R² = {}", kind, f.component, f.r2);
+        }
+    }
+}
