@@ -284,3 +284,54 @@ fn r2_of_the_fitted_points_matches_the_models() {
         }
     }
 }
+
+#[test]
+fn fit_and_plot_fits_commands() {
+    use clap::Parser;
+    let dir = std::env::temp_dir().join(format!("skewwind-fitcli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("c.json").display().to_string();
+    let data_dir = concat!(env!("CARGO_MANIFEST_DIR"), "/data/windtunnel");
+    let cli = skewwind::cli::Cli::parse_from([
+        "skewwind",
+        "fit",
+        "--data",
+        data_dir,
+        "--constraints",
+        "table20",
+        "--out",
+        &out,
+    ]);
+    let o = skewwind::cli::run(cli).unwrap();
+    assert!(o.output.contains("Cz") && o.output.contains("wrote"));
+    let m = coefficients::load(&out).unwrap();
+    let b = coefficients::load("bjornafjord-constrained").unwrap();
+    let (x, y) = (m.value(0.5, 0.03).unwrap(), b.value(0.5, 0.03).unwrap());
+    assert!((x - y).amax() < 1e-12);
+    let bad = skewwind::cli::Cli::parse_from([
+        "skewwind",
+        "fit",
+        "--data",
+        data_dir,
+        "--model",
+        "2d",
+        "--constraints",
+        "table20",
+    ]);
+    assert!(skewwind::cli::run(bad).is_err());
+    let cli = skewwind::cli::Cli::parse_from([
+        "skewwind",
+        "plot-fits",
+        "--data",
+        data_dir,
+        "--out",
+        &dir.display().to_string(),
+    ]);
+    let o = skewwind::cli::run(cli).unwrap();
+    assert_eq!(o.output.lines().count(), 8);
+    for f in o.output.lines() {
+        let svg = std::fs::read_to_string(f).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("circle"), "{f}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
