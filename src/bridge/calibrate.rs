@@ -1,0 +1,321 @@
+//! Identification of constant pontoon added mass from the author's reference
+//! frequencies (issue 6, item 4).
+//!
+//! Unknowns $a_j$, $j \in \{x, y, z, r_x, r_y, r_z\}$ (pontoon local axes),
+//! shared by all 49 pontoons, parameterised as $q_j = \ln a_j$ so they stay
+//! positive. Residuals $r_i = f_{model}(\pi(i))/f_{ref,i} - 1$ for reference
+//! modes $i = 1..N$, with the pairing $\pi$ recomputed at every evaluation
+//! (MAC for isolated modes, subspace MAC for clusters, ascending frequencies
+//! inside a cluster). Levenberg–Marquardt with the exact sensitivity of a
+//! mass-normalised mode, $\partial\omega_k^2/\partial a_j =
+//! -\omega_k^2\,\varphi_k^\top (\partial M/\partial a_j)\varphi_k$, hence
+//! $\partial r_i/\partial q_j = -\tfrac12 (1 + r_i)\, a_j\, \varphi_k^\top (\partial M/\partial a_j)\varphi_k$.
+//! One dense eigen-solution per evaluation: this is run by
+//! `skewwind bridge calibrate`, never in `cargo test`.
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use super::assembly::BridgeModel;
+use super::error::BridgeError;
+use super::hydro::PONTOON_DOFS;
+use super::reference::{compare, Comparison, Reference};
+
+/// Settings of the identification.
+#[derive(Debug, Clone, Serialize)]
+pub struct CalibrationConfig {
+    /// Number of reference modes in the objective (1..=n_fit).
+    pub n_fit: usize,
+    /// Number of model modes computed per evaluation (pool for the pairing).
+    pub n_model: usize,
+    /// Reference clusters (1-based, inclusive).
+    pub clusters: Vec<(usize, usize)>,
+    /// Starting added mass.
+    pub initial: [f64; 6],
+    /// Maximum LM iterations.
+    pub max_iter: usize,
+    /// Lower bound for every added mass (keeps the log finite).
+    pub lower_bound: f64,
+}
+
+impl Default for CalibrationConfig {
+    fn default() -> Self {
+        Self {
+            n_fit: 40,
+            n_model: 70,
+            clusters: super::reference::DEFAULT_CLUSTERS.to_vec(),
+            initial: [3.0e5, 3.0e6, 4.0e6, 3.0e7, 2.5e8, 2.5e8],
+            max_iter: 30,
+            lower_bound: 1.0e3,
+        }
+    }
+}
+
+/// One LM iteration's record.
+#[derive(Debug, Clone, Serialize)]
+pub struct IterationRecord {
+    /// Iteration.
+    pub iteration: usize,
+    /// $\tfrac12\sum r_i^2$.
+    pub cost: f64,
+    /// Current added mass.
+    pub added_mass: [f64; 6],
+    /// LM damping.
+    pub lambda: f64,
+}
+
+/// The identification result.
+#[derive(Debug, Clone, Serialize)]
+pub struct CalibrationResult {
+    /// The configuration used.
+    pub config: CalibrationConfig,
+    /// Identified added mass.
+    pub added_mass: [f64; 6],
+    /// Final cost $\tfrac12\sum r_i^2$.
+    pub cost: f64,
+    /// RMS relative frequency error over the fitted modes.
+    pub rms_rel_error: f64,
+    /// Approximate 1-σ relative uncertainty of each value (from $(J^\top J)^{-1}$ in log space).
+    pub rel_std: [f64; 6],
+    /// Sensitivity $\|\partial r/\partial q_j\|_2$ at the optimum.
+    pub sensitivity: [f64; 6],
+    /// Iteration history.
+    pub history: Vec<IterationRecord>,
+    /// Final pairing and errors.
+    pub comparison: Comparison,
+}
+
+struct Eval {
+    r: DVector<f64>,
+    j: DMatrix<f64>,
+    comparison: Comparison,
+}
+
+fn evaluate(
+    model: &mut BridgeModel,
+    reference: &Reference,
+    cfg: &CalibrationConfig,
+    a: [f64; 6],
+) -> Result<Eval, BridgeError> {
+    model.set_added_mass(a)?;
+    let modes = model.modes(cfg.n_model)?;
+    let comparison = compare(model, &modes, reference, cfg.n_fit, &cfg.clusters)?;
+    let n = comparison.pairs.len();
+    let mut r = DVector::zeros(n);
+    let mut j = DMatrix::zeros(n, 6);
+    for (i, p) in comparison.pairs.iter().enumerate() {
+        r[i] = p.rel_error;
+        let e = model.added_mass_energy(&modes, p.model - 1);
+        for d in 0..6 {
+            j[(i, d)] = -0.5 * (1.0 + p.rel_error) * a[d] * e[d];
+        }
+    }
+    Ok(Eval { r, j, comparison })
+}
+
+/// Levenberg–Marquardt identification of the six added masses.
+pub fn calibrate(
+    mut model: BridgeModel,
+    reference: &Reference,
+    cfg: &CalibrationConfig,
+    mut log: impl FnMut(&IterationRecord),
+) -> Result<CalibrationResult, BridgeError> {
+    if cfg.n_fit == 0 || cfg.n_fit > cfg.n_model {
+        return Err(BridgeError::Calibration(format!(
+            "need 0 < n_fit ({}) <= n_model ({})",
+            cfg.n_fit, cfg.n_model
+        )));
+    }
+    let lo = cfg.lower_bound.max(f64::MIN_POSITIVE).ln();
+    let mut a = cfg.initial.map(|v| v.max(cfg.lower_bound));
+    let mut ev = evaluate(&mut model, reference, cfg, a)?;
+    let mut cost = 0.5 * ev.r.norm_squared();
+    let mut lambda = 1e-3;
+    let mut history = vec![IterationRecord {
+        iteration: 0,
+        cost,
+        added_mass: a,
+        lambda,
+    }];
+    log(&history[0]);
+    for it in 1..=cfg.max_iter {
+        let jtj = ev.j.transpose() * &ev.j;
+        let g = ev.j.transpose() * &ev.r;
+        let dmax = (0..6).map(|d| jtj[(d, d)]).fold(0.0, f64::max).max(1e-300);
+        let mut accepted = false;
+        for _ in 0..12 {
+            let mut h = jtj.clone();
+            for d in 0..6 {
+                h[(d, d)] += lambda * (jtj[(d, d)] + 1e-9 * dmax);
+            }
+            let step = h
+                .cholesky()
+                .ok_or_else(|| BridgeError::Calibration("singular LM system".into()))?
+                .solve(&(-&g));
+            let mut trial = a;
+            for d in 0..6 {
+                let q = (a[d].ln() + step[d].clamp(-2.0, 2.0)).max(lo);
+                trial[d] = q.exp();
+            }
+            let ev_t = evaluate(&mut model, reference, cfg, trial)?;
+            let cost_t = 0.5 * ev_t.r.norm_squared();
+            if cost_t < cost {
+                a = trial;
+                ev = ev_t;
+                let rel = (cost - cost_t) / cost.max(1e-300);
+                cost = cost_t;
+                lambda = (lambda / 3.0).max(1e-9);
+                accepted = true;
+                let rec = IterationRecord {
+                    iteration: it,
+                    cost,
+                    added_mass: a,
+                    lambda,
+                };
+                log(&rec);
+                history.push(rec);
+                if rel < 1e-10 {
+                    return finish(model, reference, cfg, a, cost, history);
+                }
+                break;
+            }
+            lambda *= 4.0;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    finish(model, reference, cfg, a, cost, history)
+}
+
+fn finish(
+    mut model: BridgeModel,
+    reference: &Reference,
+    cfg: &CalibrationConfig,
+    a: [f64; 6],
+    cost: f64,
+    history: Vec<IterationRecord>,
+) -> Result<CalibrationResult, BridgeError> {
+    let ev = evaluate(&mut model, reference, cfg, a)?;
+    let n = ev.r.len();
+    let jtj = ev.j.transpose() * &ev.j;
+    let s2 = ev.r.norm_squared() / (n.saturating_sub(6).max(1)) as f64;
+    let mut rel_std = [f64::INFINITY; 6];
+    let mut sensitivity = [0.0; 6];
+    for (d, v) in sensitivity.iter_mut().enumerate() {
+        *v = ev.j.column(d).norm();
+    }
+    if let Some(inv) = jtj.clone().try_inverse() {
+        for d in 0..6 {
+            let v = inv[(d, d)] * s2;
+            if v.is_finite() && v >= 0.0 {
+                rel_std[d] = v.sqrt();
+            }
+        }
+    }
+    Ok(CalibrationResult {
+        config: cfg.clone(),
+        added_mass: a,
+        cost,
+        rms_rel_error: (ev.r.norm_squared() / n as f64).sqrt(),
+        rel_std,
+        sensitivity,
+        history,
+        comparison: ev.comparison,
+    })
+}
+
+/// Days since 1970-01-01 → (year, month, day) (civil calendar).
+fn civil_from_days(z: i64) -> (i64, u32, u32) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let y = yoe + era * 400;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    (if m <= 2 { y + 1 } else { y }, m, d)
+}
+
+/// Today's date (UTC) as `YYYY-MM-DD`.
+pub fn today() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs() as i64)
+        .unwrap_or(0);
+    let (y, m, d) = civil_from_days(secs.div_euclid(86_400));
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+/// The data file written by `skewwind bridge calibrate` and loaded by the model.
+pub fn result_json(res: &CalibrationResult) -> serde_json::Value {
+    let round = |v: f64, sig: i32| {
+        if v == 0.0 || !v.is_finite() {
+            return v;
+        }
+        let p = 10f64.powi(sig - 1 - v.abs().log10().floor() as i32);
+        (v * p).round() / p
+    };
+    let residuals: Vec<serde_json::Value> = res
+        .comparison
+        .pairs
+        .iter()
+        .map(|p| {
+            serde_json::json!({
+                "reference_mode": p.reference,
+                "model_mode": p.model,
+                "f_reference_hz": p.f_reference,
+                "f_model_hz": round(p.f_model, 6),
+                "rel_error": round(p.rel_error, 4),
+                "mac": round(p.mac, 4),
+                "cluster": p.cluster,
+                "subspace_projection": p.subspace_projection.map(|v| round(v, 4)),
+            })
+        })
+        .collect();
+    let clusters: Vec<serde_json::Value> = res
+        .comparison
+        .clusters
+        .iter()
+        .map(|c| {
+            serde_json::json!({
+                "reference_modes": [c.reference.0, c.reference.1],
+                "model_modes": c.model,
+                "subspace_mac_min": round(c.subspace_mac_min, 4),
+                "subspace_mac_mean": round(c.subspace_mac_mean, 4),
+            })
+        })
+        .collect();
+    let named = |v: &[f64; 6], sig: i32| {
+        let mut m = serde_json::Map::new();
+        for (i, n) in PONTOON_DOFS.iter().enumerate() {
+            m.insert((*n).to_string(), serde_json::json!(round(v[i], sig)));
+        }
+        serde_json::Value::Object(m)
+    };
+    let added = res.added_mass.map(|v| round(v, 5));
+    serde_json::json!({
+        "added_mass": added,
+        "potential_damping": [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        "provenance": {
+            "generated_by": "skewwind bridge calibrate",
+            "date": today(),
+            "units": "kg for x, y, z; kg m^2 for rx, ry, rz; pontoon local axes (x = y_girder, y = -x_girder, z up); diagonal, shared by all 49 pontoons",
+            "added_mass_named": named(&added, 5),
+            "potential_damping_note": "zero: not identifiable from undamped modes; the thesis' Fig. 15 values are not public",
+            "method": "Levenberg-Marquardt in log-parameters, exact mass-normalised eigen-sensitivities, pairing recomputed per evaluation",
+            "objective": format!("0.5 * sum over reference modes 1..={} of (f_model/f_ref - 1)^2; isolated modes paired by MAC of girder translations (local axes), clusters {:?} by subspace MAC with ascending frequency pairing inside", res.config.n_fit, res.config.clusters),
+            "reference": "data/bridge/reference (author's supplementary material, ../shared/data/author-model)",
+            "initial": res.config.initial,
+            "iterations": res.history.len().saturating_sub(1),
+            "final_cost": round(res.cost, 6),
+            "rms_rel_error": round(res.rms_rel_error, 6),
+            "rel_std_log_space": named(&res.rel_std, 3),
+            "sensitivity_norm": named(&res.sensitivity, 3),
+            "residuals": residuals,
+            "clusters": clusters,
+        }
+    })
+}

@@ -1,0 +1,293 @@
+use approx::assert_relative_eq;
+use nalgebra::{Matrix3, Rotation3, SMatrix, Vector3};
+use proptest::prelude::*;
+use skewwind::bridge::element::*;
+
+fn girder() -> BeamSection {
+    BeamSection {
+        e: 210e9,
+        g: 80.77e9,
+        area: 1.43,
+        iy: 2.67,
+        iz: 114.8,
+        j: 6.88,
+        mass_per_length: 17850.0,
+        torsional_mass_per_length: 17850.0 * (2.67 + 114.8) / 1.43,
+        ey: 0.0,
+        ez: 0.0,
+    }
+}
+
+/// The six rigid-body motions of a beam from (0,0,0) to (L,0,0), local DOFs.
+fn rigid_modes(l: f64) -> Vec<SMatrix<f64, 12, 1>> {
+    let mut out = Vec::new();
+    for t in 0..3 {
+        let mut v = SMatrix::<f64, 12, 1>::zeros();
+        v[t] = 1.0;
+        v[6 + t] = 1.0;
+        out.push(v);
+    }
+    for r in 0..3 {
+        let mut w = Vector3::zeros();
+        w[r] = 1.0;
+        let mut v = SMatrix::<f64, 12, 1>::zeros();
+        let u2 = w.cross(&Vector3::new(l, 0.0, 0.0));
+        for i in 0..3 {
+            v[3 + i] = w[i];
+            v[6 + i] = u2[i];
+            v[9 + i] = w[i];
+        }
+        out.push(v);
+    }
+    out
+}
+
+fn sym_eigs(m: &Matrix12) -> Vec<f64> {
+    let mut e: Vec<f64> = m.symmetric_eigen().eigenvalues.iter().copied().collect();
+    e.sort_by(|a, b| a.total_cmp(b));
+    e
+}
+
+#[test]
+fn printed_entries_eqs_182_184() {
+    let s = girder();
+    let l = 25.0;
+    let k = local_stiffness(&s, l).unwrap();
+    assert_relative_eq!(k[(0, 0)], 210e9 * 1.43 / 25.0);
+    assert_relative_eq!(k[(1, 5)], 6.0 * 210e9 * 114.8 / 625.0);
+    assert_relative_eq!(k[(2, 4)], -6.0 * 210e9 * 2.67 / 625.0);
+    // K12 of eq. 183: (5,3) = +6EIy/L^2, (6,2) = -6EIz/L^2; K21 = K12^T
+    assert_relative_eq!(k[(4, 8)], 6.0 * 210e9 * 2.67 / 625.0);
+    assert_relative_eq!(k[(5, 7)], -6.0 * 210e9 * 114.8 / 625.0);
+    assert_relative_eq!(k[(7, 5)], k[(5, 7)]);
+    assert_relative_eq!(k[(1, 11)], 6.0 * 210e9 * 114.8 / 625.0);
+    assert_relative_eq!(k[(11, 1)], k[(1, 11)]);
+    assert!(
+        (k[(7, 5)] - k[(1, 11)]).abs() > 1.0,
+        "K21 != K12 (eq. 183 misprint)"
+    );
+    let m = local_consistent_mass(&s, l).unwrap();
+    assert_relative_eq!(m[(0, 0)], 17850.0 * 25.0 / 3.0, max_relative = 1e-14);
+    assert_relative_eq!(
+        m[(1, 1)],
+        17850.0 * 25.0 * 13.0 / 35.0,
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        m[(1, 11)],
+        -17850.0 * 25.0 * 13.0 * 25.0 / 420.0,
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        m[(4, 10)],
+        -17850.0 * 25.0f64.powi(3) / 140.0,
+        max_relative = 1e-14
+    );
+}
+
+#[test]
+fn element_matrices_are_isotropic_for_a_circular_section() {
+    // Iy = Iz: rotating the element about its own axis must not change K, K_G or M.
+    // This is what catches the printed +N L/30 in eq. (187).
+    let s = BeamSection {
+        iy: 5.53,
+        iz: 5.53,
+        ..girder()
+    };
+    let l = 14.5;
+    let r = *Rotation3::from_axis_angle(&Vector3::x_axis(), 0.7).matrix();
+    for m in [
+        local_stiffness(&s, l).unwrap(),
+        local_geometric_stiffness(&s, l, 3.0e7).unwrap(),
+        local_consistent_mass(&s, l).unwrap(),
+    ] {
+        let rotated = to_global(&r, &m);
+        assert_relative_eq!(rotated, m, max_relative = 1e-10, epsilon = 1e-6 * m.amax());
+    }
+}
+
+#[test]
+fn geometric_stiffness_sign_convention() {
+    // Tension-positive N: a tensioned pinned-pinned beam is stiffer.
+    let s = girder();
+    let l = 25.0;
+    let kg = local_geometric_stiffness(&s, l, 1.0e7).unwrap();
+    // half-sine-like rotation field (theta_z1 = 1, theta_z2 = -1): positive work
+    let mut v = SMatrix::<f64, 12, 1>::zeros();
+    v[5] = 1.0;
+    v[11] = -1.0;
+    let e = (v.transpose() * kg * v)[0];
+    assert_relative_eq!(
+        e,
+        1.0e7 / l * (2.0 * 2.0 * l * l / 15.0 + 2.0 * l * l / 30.0),
+        max_relative = 1e-12
+    );
+    assert!(e > 0.0);
+    // rigid translations do no work
+    for r in &rigid_modes(l)[..3] {
+        assert_relative_eq!((kg * r).norm(), 0.0, epsilon = 1e-6);
+    }
+    // torsional term: N e0^2 / L
+    assert_relative_eq!(
+        kg[(3, 3)],
+        1.0e7 * (2.67 + 114.8) / 1.43 / l,
+        max_relative = 1e-12
+    );
+}
+
+#[test]
+fn eccentric_mass_matches_kinetic_energy() {
+    // m_theta is the polar mass inertia about the reference (shear-centre)
+    // axis and the centroid sits at (e_y, e_z): v_c = v - e_z theta_x,
+    // w_c = w + e_y theta_x. A pure rotation theta_x = 1 then has
+    // 2T = m_theta L, and a rotation about the centroid (v = e_z, w = -e_y,
+    // centroid at rest) has 2T = (m_theta - m e^2) L (parallel-axis theorem).
+    let s = BeamSection {
+        ey: 0.4,
+        ez: -0.9,
+        ..girder()
+    };
+    let l = 25.0;
+    let m = local_consistent_mass(&s, l).unwrap();
+    let mut v = SMatrix::<f64, 12, 1>::zeros();
+    v[3] = 1.0;
+    v[9] = 1.0;
+    let twice_t = (v.transpose() * m * v)[0];
+    assert_relative_eq!(
+        twice_t,
+        s.torsional_mass_per_length * l,
+        max_relative = 1e-12
+    );
+    let mut c = v;
+    for n in [0, 6] {
+        c[n + 1] = s.ez;
+        c[n + 2] = -s.ey;
+    }
+    let about_centroid = (c.transpose() * m * c)[0];
+    let e2 = s.ey * s.ey + s.ez * s.ez;
+    assert_relative_eq!(
+        about_centroid,
+        (s.torsional_mass_per_length - s.mass_per_length * e2) * l,
+        max_relative = 1e-12
+    );
+    // theta_x1 - theta_z2 coupling: +14 m e_z L^2 / 420 (printed with a minus in eq. 191)
+    assert_relative_eq!(
+        m[(3, 11)],
+        14.0 * s.mass_per_length * s.ez * l * l / 420.0,
+        max_relative = 1e-12
+    );
+}
+
+fn section_strategy() -> impl Strategy<Value = (BeamSection, f64)> {
+    (
+        0.1f64..5.0,
+        0.1f64..200.0,
+        0.1f64..200.0,
+        0.1f64..20.0,
+        100.0f64..50000.0,
+        1.0f64..100.0,
+        -1.0f64..1.0,
+        -1.0f64..1.0,
+    )
+        .prop_map(|(a, iy, iz, j, m, l, ey, ez)| {
+            (
+                BeamSection {
+                    e: 210e9,
+                    g: 80.77e9,
+                    area: a,
+                    iy,
+                    iz,
+                    j,
+                    mass_per_length: m,
+                    torsional_mass_per_length: m * ((iy + iz) / a + ey * ey + ez * ez),
+                    ey,
+                    ez,
+                },
+                l,
+            )
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn stiffness_psd_with_six_rigid_body_modes((s, l) in section_strategy(), ax in -3.0f64..3.0, az in -3.0f64..3.0) {
+        let k = local_stiffness(&s, l).unwrap();
+        prop_assert!((k - k.transpose()).amax() <= 1e-12 * k.amax());
+        for r in rigid_modes(l) {
+            prop_assert!((k * r).norm() <= 1e-9 * k.amax() * r.norm());
+        }
+        let e = sym_eigs(&k);
+        let tol = 1e-10 * e[11];
+        prop_assert!(e[..6].iter().all(|v| v.abs() <= tol), "six zero eigenvalues: {:?}", &e[..6]);
+        prop_assert!(e[6] > tol, "exactly six: {:?}", e[6]);
+        // invariant under a rotation to global axes
+        let r: Matrix3<f64> = *Rotation3::from_euler_angles(ax, 0.3, az).matrix();
+        let eg = sym_eigs(&to_global(&r, &k));
+        for (a, b) in e.iter().zip(&eg) {
+            prop_assert!((a - b).abs() <= 1e-9 * e[11]);
+        }
+    }
+
+    #[test]
+    fn mass_spd((s, l) in section_strategy()) {
+        // m_theta about the reference axis includes the parallel-axis m e^2
+        let m = local_consistent_mass(&s, l).unwrap();
+        prop_assert!((m - m.transpose()).amax() <= 1e-12 * m.amax());
+        let e = sym_eigs(&m);
+        prop_assert!(e[0] > 0.0, "smallest eigenvalue {}", e[0]);
+        // total translational mass m L in each direction
+        for t in 0..3 {
+            let r = &rigid_modes(l)[t];
+            prop_assert!(((r.transpose() * m * r)[0] - s.mass_per_length * l).abs() <= 1e-9 * s.mass_per_length * l);
+        }
+    }
+}
+
+#[test]
+fn invalid_input_is_an_error() {
+    let s = girder();
+    assert!(local_stiffness(&s, 0.0).is_err());
+    assert!(local_stiffness(&BeamSection { area: -1.0, ..s }, 1.0).is_err());
+    assert!(local_geometric_stiffness(&s, 1.0, f64::NAN).is_err());
+    assert!(local_consistent_mass(
+        &BeamSection {
+            mass_per_length: 0.0,
+            ..s
+        },
+        1.0
+    )
+    .is_err());
+}
+
+#[test]
+fn clamped_beam_assembled_matches_euler_bernoulli() {
+    // 20 straight elements, clamped-clamped: f1 = 4.7300^2 / (2 pi L^2) sqrt(EI/m)
+    use skewwind::bridge::assembly::{assemble, ElementEntry};
+    use skewwind::bridge::modal::generalized_eigen;
+    let s = girder();
+    let (ne, le) = (20usize, 25.0);
+    let k = local_stiffness(&s, le).unwrap();
+    let m = local_consistent_mass(&s, le).unwrap();
+    let elems: Vec<ElementEntry> = (0..ne)
+        .map(|e| ElementEntry {
+            nodes: [e, e + 1],
+            k,
+            m,
+        })
+        .collect();
+    let (kg, mg) = assemble(ne + 1, &elems, &[]).unwrap();
+    let free: Vec<usize> = (6..6 * ne).collect();
+    let kr = faer::Mat::from_fn(free.len(), free.len(), |i, j| kg[(free[i], free[j])]);
+    let mr = faer::Mat::from_fn(free.len(), free.len(), |i, j| mg[(free[i], free[j])]);
+    let (w2, _) = generalized_eigen(kr.as_ref(), mr.as_ref(), 3).unwrap();
+    let ltot = ne as f64 * le;
+    let f_exact = |ei: f64| {
+        4.730_040_745f64.powi(2) / (std::f64::consts::TAU * ltot * ltot)
+            * (ei / s.mass_per_length).sqrt()
+    };
+    let f1 = w2[0].sqrt() / std::f64::consts::TAU;
+    // lowest: vertical bending (Iy); consistent mass converges from above
+    assert_relative_eq!(f1, f_exact(s.e * s.iy), max_relative = 1e-5);
+}
