@@ -291,3 +291,144 @@ fn clamped_beam_assembled_matches_euler_bernoulli() {
     // lowest: vertical bending (Iy); consistent mass converges from above
     assert_relative_eq!(f1, f_exact(s.e * s.iy), max_relative = 1e-5);
 }
+
+/// Independent check of every entry of eqs (189)–(192), eccentric terms
+/// included: for fields the shape functions represent exactly (cubic v, w;
+/// linear u, theta_x) the quadratic form must equal the kinetic energy
+/// 2T = ∫ m (u² + (v - e_z θ)² + (w + e_y θ)²) + (m_θ - m e²) θ² dx,
+/// integrated by 5-point Gauss quadrature (exact for degree 6).
+#[test]
+fn consistent_mass_equals_exact_kinetic_energy() {
+    let s = BeamSection {
+        ey: 0.7,
+        ez: -0.45,
+        ..girder()
+    };
+    let l = 25.0;
+    let m = local_consistent_mass(&s, l).unwrap();
+    let gauss = [
+        (0.0, 128.0 / 225.0),
+        (
+            -(5.0 - 2.0 * (10.0f64 / 7.0).sqrt()).sqrt() / 3.0,
+            (322.0 + 13.0 * 70f64.sqrt()) / 900.0,
+        ),
+        (
+            (5.0 - 2.0 * (10.0f64 / 7.0).sqrt()).sqrt() / 3.0,
+            (322.0 + 13.0 * 70f64.sqrt()) / 900.0,
+        ),
+        (
+            -(5.0 + 2.0 * (10.0f64 / 7.0).sqrt()).sqrt() / 3.0,
+            (322.0 - 13.0 * 70f64.sqrt()) / 900.0,
+        ),
+        (
+            (5.0 + 2.0 * (10.0f64 / 7.0).sqrt()).sqrt() / 3.0,
+            (322.0 - 13.0 * 70f64.sqrt()) / 900.0,
+        ),
+    ];
+    // Hermite shape functions on xi in [0, 1]
+    let herm = |xi: f64| {
+        [
+            1.0 - 3.0 * xi * xi + 2.0 * xi.powi(3),
+            l * (xi - 2.0 * xi * xi + xi.powi(3)),
+            3.0 * xi * xi - 2.0 * xi.powi(3),
+            l * (xi.powi(3) - xi * xi),
+        ]
+    };
+    let mut rng_state = 12345u64;
+    let mut rnd = || {
+        rng_state = rng_state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((rng_state >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    };
+    for _ in 0..20 {
+        let mut d = SMatrix::<f64, 12, 1>::zeros();
+        for i in 0..12 {
+            d[i] = rnd();
+        }
+        let mut two_t = 0.0;
+        for (gp, wgt) in gauss {
+            let xi = 0.5 * (gp + 1.0);
+            let h = herm(xi);
+            let u = d[0] * (1.0 - xi) + d[6] * xi;
+            let th = d[3] * (1.0 - xi) + d[9] * xi;
+            // v with theta_z = v'; w with theta_y = -w'
+            let v = h[0] * d[1] + h[1] * d[5] + h[2] * d[7] + h[3] * d[11];
+            let w = h[0] * d[2] - h[1] * d[4] + h[2] * d[8] - h[3] * d[10];
+            let e2 = s.ey * s.ey + s.ez * s.ez;
+            let vc = v - s.ez * th;
+            let wc = w + s.ey * th;
+            let f = s.mass_per_length * (u * u + vc * vc + wc * wc)
+                + (s.torsional_mass_per_length - s.mass_per_length * e2) * th * th;
+            two_t += 0.5 * l * wgt * f;
+        }
+        let q = (d.transpose() * m * d)[0];
+        assert_relative_eq!(q, two_t, max_relative = 1e-10);
+    }
+}
+
+/// Independent check of eqs (181)–(188): for the element's own shape
+/// functions the quadratic forms must equal the exact energies
+/// ∫ EA u'² + EI_z v''² + EI_y w''² + GJ θ'² dx and (tension N)
+/// ∫ N (v'² + w'² + e₀² θ'²) dx (Gauss quadrature, exact here).
+#[test]
+fn stiffness_and_geometric_stiffness_equal_exact_energies() {
+    let s = girder();
+    let l = 25.0;
+    let n_ax = 2.5e7;
+    let k = local_stiffness(&s, l).unwrap();
+    let kg = local_geometric_stiffness(&s, l, n_ax).unwrap();
+    let a = (3.0f64 / 5.0).sqrt();
+    let gauss = [(-a, 5.0 / 9.0), (0.0, 8.0 / 9.0), (a, 5.0 / 9.0)];
+    // first and second derivatives (w.r.t. x) of the Hermite functions
+    let d1 = |xi: f64| {
+        [
+            (-6.0 * xi + 6.0 * xi * xi) / l,
+            1.0 - 4.0 * xi + 3.0 * xi * xi,
+            (6.0 * xi - 6.0 * xi * xi) / l,
+            3.0 * xi * xi - 2.0 * xi,
+        ]
+    };
+    let d2 = |xi: f64| {
+        [
+            (-6.0 + 12.0 * xi) / (l * l),
+            (-4.0 + 6.0 * xi) / l,
+            (6.0 - 12.0 * xi) / (l * l),
+            (6.0 * xi - 2.0) / l,
+        ]
+    };
+    let mut state = 987u64;
+    let mut rnd = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    };
+    for _ in 0..20 {
+        let mut d = SMatrix::<f64, 12, 1>::zeros();
+        for i in 0..12 {
+            d[i] = rnd();
+        }
+        let (mut u_el, mut u_g) = (0.0, 0.0);
+        for (gp, wgt) in gauss {
+            let xi = 0.5 * (gp + 1.0);
+            let (h1, h2) = (d1(xi), d2(xi));
+            let du = (d[6] - d[0]) / l;
+            let dth = (d[9] - d[3]) / l;
+            let dv = h1[0] * d[1] + h1[1] * d[5] + h1[2] * d[7] + h1[3] * d[11];
+            let dw = h1[0] * d[2] - h1[1] * d[4] + h1[2] * d[8] - h1[3] * d[10];
+            let ddv = h2[0] * d[1] + h2[1] * d[5] + h2[2] * d[7] + h2[3] * d[11];
+            let ddw = h2[0] * d[2] - h2[1] * d[4] + h2[2] * d[8] - h2[3] * d[10];
+            u_el += 0.5
+                * l
+                * wgt
+                * (s.e * s.area * du * du
+                    + s.e * s.iz * ddv * ddv
+                    + s.e * s.iy * ddw * ddw
+                    + s.g * s.j * dth * dth);
+            u_g += 0.5 * l * wgt * n_ax * (dv * dv + dw * dw + s.e0_squared() * dth * dth);
+        }
+        assert_relative_eq!((d.transpose() * k * d)[0], u_el, max_relative = 1e-10);
+        assert_relative_eq!((d.transpose() * kg * d)[0], u_g, max_relative = 1e-10);
+    }
+}

@@ -79,6 +79,9 @@ pub struct CalibrationResult {
     pub rel_std: [f64; 6],
     /// Sensitivity $\|\partial r/\partial q_j\|_2$ at the optimum.
     pub sensitivity: [f64; 6],
+    /// $\|\partial r/\partial a_j\|_2 \cdot m_{self,j}$: the residual change per one
+    /// pontoon self-mass (Table 3) of added mass — whether a DOF matters at all.
+    pub sensitivity_per_self_mass: [f64; 6],
     /// Iteration history.
     pub history: Vec<IterationRecord>,
     /// Final pairing and errors.
@@ -202,8 +205,10 @@ fn finish(
     let s2 = ev.r.norm_squared() / (n.saturating_sub(6).max(1)) as f64;
     let mut rel_std = [f64::INFINITY; 6];
     let mut sensitivity = [0.0; 6];
+    let mut sensitivity_per_self_mass = [0.0; 6];
     for (d, v) in sensitivity.iter_mut().enumerate() {
         *v = ev.j.column(d).norm();
+        sensitivity_per_self_mass[d] = *v / a[d] * model.properties.pontoon.mass[d];
     }
     if let Some(inv) = jtj.clone().try_inverse() {
         for d in 0..6 {
@@ -220,6 +225,7 @@ fn finish(
         rms_rel_error: (ev.r.norm_squared() / n as f64).sqrt(),
         rel_std,
         sensitivity,
+        sensitivity_per_self_mass,
         history,
         comparison: ev.comparison,
     })
@@ -312,8 +318,17 @@ pub fn result_json(res: &CalibrationResult) -> serde_json::Value {
             "iterations": res.history.len().saturating_sub(1),
             "final_cost": round(res.cost, 6),
             "rms_rel_error": round(res.rms_rel_error, 6),
+            "at_lower_bound": PONTOON_DOFS
+                .iter()
+                .zip(res.added_mass.iter())
+                .filter(|(_, v)| **v <= res.config.lower_bound * 1.0001)
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>(),
+            "lower_bound": res.config.lower_bound,
+            "lower_bound_note": "DOFs driven to the lower bound: the objective keeps decreasing towards zero added mass there, and sensitivity_per_self_mass shows how little they matter; the value is effectively zero",
             "rel_std_log_space": named(&res.rel_std, 3),
             "sensitivity_norm": named(&res.sensitivity, 3),
+            "sensitivity_per_self_mass": named(&res.sensitivity_per_self_mass, 3),
             "residuals": residuals,
             "clusters": clusters,
         }
