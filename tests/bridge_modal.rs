@@ -176,3 +176,13 @@ fn cli_formats_are_consistent() {
     let text = format_modes(&s.rows[..5], &s.cmp, Format::Text).unwrap();
     assert!(text.contains("cluster: reference modes 10-24"));
 }
+
+#[test]
+fn a_short_table_never_cuts_the_cluster() {
+    let s = solved();
+    let (_, cmp, rows) = modes_table(&s.model, 12).unwrap();
+    assert_eq!(rows.len(), 12);
+    assert_eq!(cmp.clusters.len(), 1);
+    assert_eq!(rows[9].reference_mode, Some(10));
+    assert!(rows[9].subspace_mac.unwrap() > 0.99);
+}

@@ -150,7 +150,15 @@ pub fn modes_table(
         return Err(BridgeError::Argument("--n must be at least 1".into()));
     }
     let reference = Reference::embedded()?;
-    let n_ref = n.min(reference.frequencies.len());
+    // compare at least through the end of any cluster that starts within the
+    // first n modes, so that a cluster is never cut in two
+    let cluster_end = DEFAULT_CLUSTERS
+        .iter()
+        .filter(|c| c.0 <= n)
+        .map(|c| c.1)
+        .max()
+        .unwrap_or(0);
+    let n_ref = n.max(cluster_end).min(reference.frequencies.len());
     let pool = (n.max(n_ref) + 20).min(model.free_dofs.len());
     if n > model.free_dofs.len() {
         return Err(BridgeError::TooManyModes {
