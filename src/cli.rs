@@ -107,6 +107,8 @@ pub enum Command {
         #[arg(long, default_value = "data/windtunnel")]
         data: String,
     },
+    /// The Bjørnafjord floating-bridge structural model (thesis Ch. 4).
+    Bridge(crate::bridge::cli::BridgeArgs),
     /// Regenerate a golden table (the same text the golden tests pin).
     Table {
         /// Which table.
@@ -328,6 +330,13 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             let files = crate::windtunnel::plot::plot_all(&ds, std::path::Path::new(&out))?;
             Ok(Outcome {
                 output: files.iter().map(|f| format!("{f}\n")).collect(),
+                success: true,
+            })
+        }
+        Command::Bridge(args) => {
+            crate::bridge::cli::run(args)?;
+            Ok(Outcome {
+                output: String::new(),
                 success: true,
             })
         }

@@ -50,6 +50,9 @@ pub enum Error {
     /// few data points for the unknowns left after the constraints, a singular design.
     #[error("fit of {component}: {message}")]
     Fit { component: String, message: String },
+    /// An error of the bridge model.
+    #[error(transparent)]
+    Bridge(#[from] crate::bridge::BridgeError),
     /// I/O with a path for context.
     #[error("{path}: {source}")]
     Io {

@@ -10,6 +10,8 @@
 //! * [`coefficients`] — coefficient models $`C_{Ls}(\beta,\theta)`$ (eqs 73, 77, 84–87, 214).
 //! * [`formulation`] — one module per theory; [`formulation::costa3d`] (eqs 73–90).
 //! * [`audit`] — checks, the registry, sampling and reports.
+//! * [`windtunnel`] — the Bjørnafjord section-model data and fits (Ch. 5, eqs 202–217).
+//! * [`bridge`] — the Bjørnafjord floating-bridge FEM and modal model (Ch. 4).
 //! * [`golden`] — the reviewed tables pinned in `golden/`.
 //!
 //! The derivations are in the book (`bash scripts/build-book.sh`, then open
@@ -19,6 +21,7 @@
 //! Tsing Ma paper, a consultancy's model for the Bjørnafjord crossing.
 
 pub mod audit;
+pub mod bridge;
 pub mod cli;
 pub mod coefficients;
 pub mod error;
