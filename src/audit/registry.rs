@@ -6,10 +6,11 @@
 use super::Check;
 
 /// Every check's group, in order.
-pub fn groups() -> [&'static [Check]; 2] {
+pub fn groups() -> [&'static [Check]; 3] {
     [
         super::frames::CHECKS,
         crate::formulation::costa3d::checks::CHECKS,
+        crate::formulation::costa3d::motion_checks::CHECKS,
     ]
 }
 

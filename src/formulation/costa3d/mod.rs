@@ -17,6 +17,8 @@
 //! with every printed form.
 
 pub mod checks;
+pub mod motion;
+pub mod motion_checks;
 
 use super::Setting;
 use crate::coefficients::{c_ls, c_lw, gw_derivatives_eq85_87, Jet};
