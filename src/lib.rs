@@ -9,6 +9,7 @@
 //! * [`frames`] — rotations, transformation matrices, wind angles (eqs 43–60, 75–76).
 //! * [`coefficients`] — coefficient models $C_{Ls}(\beta,\theta)$ (eqs 73, 77, 84–87, 214).
 //! * [`formulation`] — one module per theory; [`formulation::costa3d`] (eqs 73–90).
+//! * [`flutter`] — quasi-static flutter derivatives and K_Ae / C_Ae (eqs 104–117, 173–174).
 //! * [`audit`] — checks, the registry, sampling and reports.
 //! * [`golden`] — the reviewed tables pinned in `golden/`.
 //!
@@ -19,6 +20,7 @@ pub mod audit;
 pub mod cli;
 pub mod coefficients;
 pub mod error;
+pub mod flutter;
 pub mod formulation;
 pub mod frames;
 pub mod golden;

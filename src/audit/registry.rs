@@ -6,11 +6,12 @@
 use super::Check;
 
 /// Every check's group, in order.
-pub fn groups() -> [&'static [Check]; 3] {
+pub fn groups() -> [&'static [Check]; 4] {
     [
         super::frames::CHECKS,
         crate::formulation::costa3d::checks::CHECKS,
         crate::formulation::costa3d::motion_checks::CHECKS,
+        crate::flutter::checks::CHECKS,
     ]
 }
 
