@@ -5,6 +5,8 @@
 
 use crate::audit::{self, report, SampleSet};
 use crate::coefficients::{self, COMPONENTS};
+use crate::flutter;
+use crate::formulation::costa3d::motion;
 use crate::formulation::{costa3d, Section, Setting, DEFAULT_B, DEFAULT_RHO};
 use crate::frames::MeanWind;
 use clap::{Parser, Subcommand, ValueEnum};
@@ -71,6 +73,26 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Json)]
         format: Format,
     },
+    /// Print the quasi-static flutter derivatives over β = 0° … 180° at one θ
+    /// (the same text the golden flutter tables pin).
+    #[command(allow_negative_numbers = true)]
+    Flutter {
+        /// Coefficient file (JSON) or built-in model name (`example`).
+        #[arg(long)]
+        coefficients: String,
+        /// Local mean inclination θ [deg], in ]−90°, 90°[.
+        #[arg(long)]
+        theta: f64,
+        /// β step [deg].
+        #[arg(long, default_value_t = 5.0)]
+        beta_step: f64,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = FlutterFormat::Text)]
+        format: FlutterFormat,
+        /// Sign convention of the derivatives.
+        #[arg(long, value_enum, default_value_t = FlutterConvention::Thesis)]
+        convention: FlutterConvention,
+    },
     /// Regenerate a golden table (the same text the golden tests pin).
     Table {
         /// Which table.
@@ -89,6 +111,26 @@ pub enum Table {
     ABGw,
 }
 
+/// Output format of `skewwind flutter`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FlutterFormat {
+    /// CSV with `#` comment lines.
+    Text,
+    /// Plain CSV.
+    Csv,
+    /// JSON.
+    Json,
+}
+
+/// Sign convention of `skewwind flutter`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FlutterConvention {
+    /// The thesis' Ls components (eqs 107–117).
+    Thesis,
+    /// Classic Scanlan: D, L up, M and α windward-edge-up.
+    Scanlan,
+}
+
 /// A command's printed output and whether it succeeded.
 #[derive(Debug)]
 pub struct Outcome {
@@ -104,6 +146,46 @@ fn mat_rows(m: &[f64], rows: usize, cols: usize) -> Value {
             .map(|r| Value::Array((0..cols).map(|c| json!(m[c * rows + r])).collect()))
             .collect(),
     )
+}
+
+/// The motion-dependent matrices (eqs 101–103) and the flutter derivatives (eqs 104–117,
+/// thesis convention, k-free) added to the `matrices` JSON.
+fn with_motion_matrices(mut v: Value, st: &Setting) -> crate::Result<Value> {
+    let ad_j = motion::a_delta_gw_jacobian(st)?;
+    let ad_p = motion::a_delta_gw_printed(st)?;
+    let add_j = motion::a_deltadot_gw_jacobian(st)?;
+    let add_p = motion::a_deltadot_gw_printed(st)?;
+    let fj = flutter::derivatives_jacobian(st)?;
+    let fc = flutter::derivatives_closed_form(st)?;
+    let mut fd = serde_json::Map::new();
+    for (i, n) in flutter::NAMES.iter().enumerate() {
+        fd.insert(
+            (*n).into(),
+            json!({"jacobian": fj.0[i], "closed_form": fc.0[i]}),
+        );
+    }
+    if let Value::Object(o) = &mut v {
+        o.insert(
+            "A_delta_Gw_jacobian".into(),
+            mat_rows(ad_j.as_slice(), 6, 6),
+        );
+        o.insert(
+            "A_delta_Gw_closed_form".into(),
+            mat_rows(ad_p.as_slice(), 6, 6),
+        );
+        o.insert(
+            "A_deltadot_Gw_jacobian".into(),
+            mat_rows(add_j.as_slice(), 6, 6),
+        );
+        o.insert(
+            "A_deltadot_Gw_closed_form".into(),
+            mat_rows(add_p.as_slice(), 6, 6),
+        );
+        o.insert("flutter_derivatives".into(), Value::Object(fd));
+        o.insert("k_scaling".into(), json!(flutter::K_SCALING));
+        o.insert("flutter_convention".into(), json!("thesis"));
+    }
+    Ok(v)
 }
 
 /// Run a parsed command.
@@ -164,8 +246,39 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
                 "A_b_Gw_jacobian": mat_rows(a_j.as_slice(), 6, 3),
                 "A_b_Gw_closed_form": mat_rows(a_p.as_slice(), 6, 3),
             });
+            let v = with_motion_matrices(v, &st)?;
             Ok(Outcome {
                 output: format!("{v:#}\n"),
+                success: true,
+            })
+        }
+        Command::Flutter {
+            coefficients: spec,
+            theta,
+            beta_step,
+            format,
+            convention,
+        } => {
+            let model = coefficients::load(&spec)?;
+            let conv = match convention {
+                FlutterConvention::Thesis => flutter::Convention::Thesis,
+                FlutterConvention::Scanlan => flutter::Convention::Scanlan,
+            };
+            let fmt = match format {
+                FlutterFormat::Text => flutter::TableFormat::Text,
+                FlutterFormat::Csv => flutter::TableFormat::Csv,
+                FlutterFormat::Json => flutter::TableFormat::Json,
+            };
+            let output = flutter::table(
+                model.as_ref(),
+                Section::default(),
+                theta,
+                beta_step,
+                conv,
+                fmt,
+            )?;
+            Ok(Outcome {
+                output,
                 success: true,
             })
         }

@@ -589,3 +589,21 @@ pub fn table(
         }
     }
 }
+
+/// θ values of the golden flutter tables [deg].
+pub const GOLDEN_THETA_DEG: [f64; 3] = [-5.0, 0.0, 5.0];
+/// β step of the golden flutter tables [deg].
+pub const GOLDEN_BETA_STEP_DEG: f64 = 5.0;
+
+/// The golden flutter table at θ (what `skewwind flutter --coefficients example --theta θ`
+/// prints with its defaults).
+pub fn golden_table(model: &dyn DynModel, theta_deg: f64, conv: Convention) -> Result<String> {
+    table(
+        model,
+        Section::default(),
+        theta_deg,
+        GOLDEN_BETA_STEP_DEG,
+        conv,
+        TableFormat::Text,
+    )
+}
