@@ -9,6 +9,7 @@
 //! * [`frames`] — rotations, transformation matrices, wind angles (eqs 43–60, 75–76).
 //! * [`coefficients`] — coefficient models $`C_{Ls}(\beta,\theta)`$ (eqs 73, 77, 84–87, 214).
 //! * [`formulation`] — one module per theory; [`formulation::costa3d`] (eqs 73–90).
+//! * [`flutter`] — quasi-static flutter derivatives and K_Ae / C_Ae (eqs 104–117, 173–174).
 //! * [`audit`] — checks, the registry, sampling and reports.
 //! * [`windtunnel`] — the Bjørnafjord section-model data and fits (Ch. 5, eqs 202–217).
 //! * [`bridge`] — the Bjørnafjord floating-bridge FEM and modal model (Ch. 4).
@@ -25,6 +26,7 @@ pub mod bridge;
 pub mod cli;
 pub mod coefficients;
 pub mod error;
+pub mod flutter;
 pub mod formulation;
 pub mod frames;
 pub mod golden;
