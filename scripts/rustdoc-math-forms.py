@@ -21,7 +21,15 @@ def convert_inline(text):
                 break
             out.append(text[i : j + 1])
             i = j + 1
-        elif text[i] == "$" and not text.startswith("$`", i):
+        elif text.startswith("$`", i):
+            # already converted: copy $`...`$ verbatim
+            j = text.find("`$", i + 2)
+            if j < 0:
+                out.append(text[i:])
+                break
+            out.append(text[i : j + 2])
+            i = j + 2
+        elif text[i] == "$":
             j = text.find("$", i + 1)
             if j < 0 or j == i + 1:
                 out.append(text[i:])

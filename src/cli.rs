@@ -118,10 +118,10 @@ pub enum Command {
         /// Coefficient file (JSON) or built-in model name (`example`).
         #[arg(long)]
         coefficients: String,
-        /// Local mean inclination θ [deg], in ]−90°, 90°[.
+        /// Local mean inclination θ (deg), in ]−90°, 90°[.
         #[arg(long)]
         theta: f64,
-        /// β step [deg].
+        /// β step (deg).
         #[arg(long, default_value_t = 5.0)]
         beta_step: f64,
         /// Output format.

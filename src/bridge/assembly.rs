@@ -1,8 +1,8 @@
 //! Global assembly (thesis Table 5): girder elements, columns, pontoon nodal
 //! matrices and the end supports.
 //!
-//! DOF numbering as in Table 5: the $6 \times 201$ girder DOFs first (South to
-//! North), then the $6 \times 49$ pontoon DOFs; 6 DOFs per node in global axes.
+//! DOF numbering as in Table 5: the $`6 \times 201`$ girder DOFs first (South to
+//! North), then the $`6 \times 49`$ pontoon DOFs; 6 DOFs per node in global axes.
 //! Column element node 1 is the pontoon node, node 2 the girder node above.
 
 use faer::Mat;
@@ -17,7 +17,7 @@ use super::geometry::{Geometry, GeometryParams};
 use super::hydro::PontoonHydro;
 use super::properties::BridgeProperties;
 
-/// A $6\times6$ nodal matrix.
+/// A $`6\times6`$ nodal matrix.
 pub type Matrix6 = SMatrix<f64, 6, 6>;
 
 /// How the "fixed" ends are modelled.
@@ -26,15 +26,15 @@ pub enum Supports {
     /// The 12 end DOFs are removed from the eigenproblem (default; better
     /// conditioned). Shown equivalent to the springs in `tests/bridge_modal.rs`.
     Eliminated,
-    /// The thesis' stiff springs ($10^{15}$ N/m, N m/rad) on all 12 end DOFs.
+    /// The thesis' stiff springs ($`10^{15}`$ N/m, N m/rad) on all 12 end DOFs.
     Springs(f64),
 }
 
 /// Model options.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelOptions {
-    /// Constant girder axial force $N$ [N], **tension positive**, entering
-    /// $K_{eff} = K + K_G(N)$ (0 as in all the thesis' analyses).
+    /// Constant girder axial force $`N`$ (N), **tension positive**, entering
+    /// $`K_{eff} = K + K_G(N)`$ (0 as in all the thesis' analyses).
     pub girder_axial_force: f64,
     /// End supports.
     pub supports: Supports,
@@ -71,8 +71,8 @@ pub struct NodalEntry {
     pub m: Matrix6,
 }
 
-/// Table 5: scatter element $12\times12$ blocks ($11, 12, 21, 22$) and nodal
-/// $6\times6$ blocks into the global $6N_n\times6N_n$ stiffness and mass.
+/// Table 5: scatter element $`12\times12`$ blocks ($`11, 12, 21, 22`$) and nodal
+/// $`6\times6`$ blocks into the global $`6N_n\times6N_n`$ stiffness and mass.
 pub fn assemble(
     n_nodes: usize,
     elements: &[ElementEntry],
@@ -195,8 +195,8 @@ pub fn model_entries(
     Ok((elements, nodal))
 }
 
-/// $\partial M / \partial a_j$: the global mass matrix of a unit added mass in
-/// pontoon DOF $j$ at every pontoon, as a list of (global node, $6\times6$ block).
+/// $`\partial M / \partial a_j`$: the global mass matrix of a unit added mass in
+/// pontoon DOF $`j`$ at every pontoon, as a list of (global node, $`6\times6`$ block).
 pub fn added_mass_unit_blocks(geometry: &Geometry, dof: usize) -> Vec<(usize, Matrix6)> {
     let mut e = Matrix6::zeros();
     e[(dof, dof)] = 1.0;
@@ -222,7 +222,7 @@ impl BridgeModel {
         )
     }
 
-    /// Generate the geometry and assemble $K$ and $M$.
+    /// Generate the geometry and assemble $`K`$ and $`M`$.
     pub fn build(
         params: &GeometryParams,
         properties: BridgeProperties,
@@ -261,7 +261,7 @@ impl BridgeModel {
         })
     }
 
-    /// Number of DOFs of the full model ($6 N_n$).
+    /// Number of DOFs of the full model ($`6 N_n`$).
     pub fn n_dofs(&self) -> usize {
         self.k.nrows()
     }
@@ -292,7 +292,7 @@ impl BridgeModel {
         Ok(())
     }
 
-    /// $K$ and $M$ restricted to the free DOFs.
+    /// $`K`$ and $`M`$ restricted to the free DOFs.
     pub fn reduced(&self) -> (Mat<f64>, Mat<f64>) {
         let n = self.free_dofs.len();
         let f = &self.free_dofs;
@@ -301,7 +301,7 @@ impl BridgeModel {
         (k, m)
     }
 
-    /// Global hydrodynamic (potential) damping $C_{Hydro}$ assembled from the
+    /// Global hydrodynamic (potential) damping $`C_{Hydro}`$ assembled from the
     /// pontoon matrices as in Table 5 (all other blocks zero). Zero by default.
     pub fn hydrodynamic_damping(&self) -> Mat<f64> {
         let n = self.n_dofs();

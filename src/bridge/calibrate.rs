@@ -1,15 +1,18 @@
 //! Identification of constant pontoon added mass from the author's reference
 //! frequencies (issue 6, item 4).
 //!
-//! Unknowns $a_j$, $j \in \{x, y, z, r_x, r_y, r_z\}$ (pontoon local axes),
-//! shared by all 49 pontoons, parameterised as $q_j = \ln a_j$ so they stay
-//! positive. Residuals $r_i = f_{model}(\pi(i))/f_{ref,i} - 1$ for reference
-//! modes $i = 1..N$, with the pairing $\pi$ recomputed at every evaluation
+//! Unknowns $`a_j`$, $`j \in \{x, y, z, r_x, r_y, r_z\}`$ (pontoon local axes),
+//! shared by all 49 pontoons, parameterised as $`q_j = \ln a_j`$ so they stay
+//! positive. Residuals $`r_i = f_{model}(\pi(i))/f_{ref,i} - 1`$ for reference
+//! modes $`i = 1..N`$, with the pairing $`\pi`$ recomputed at every evaluation
 //! (MAC for isolated modes, subspace MAC for clusters, ascending frequencies
 //! inside a cluster). Levenberg–Marquardt with the exact sensitivity of a
-//! mass-normalised mode, $\partial\omega_k^2/\partial a_j =
-//! -\omega_k^2\,\varphi_k^\top (\partial M/\partial a_j)\varphi_k$, hence
-//! $\partial r_i/\partial q_j = -\tfrac12 (1 + r_i)\, a_j\, \varphi_k^\top (\partial M/\partial a_j)\varphi_k$.
+//! mass-normalised mode,
+//! ```math
+//! \partial\omega_k^2/\partial a_j = -\omega_k^2\,\varphi_k^\top (\partial M/\partial a_j)\varphi_k
+//! ```
+//! , hence
+//! $`\partial r_i/\partial q_j = -\tfrac12 (1 + r_i)\, a_j\, \varphi_k^\top (\partial M/\partial a_j)\varphi_k`$.
 //! One dense eigen-solution per evaluation: this is run by
 //! `skewwind bridge calibrate`, never in `cargo test`.
 
@@ -56,7 +59,7 @@ impl Default for CalibrationConfig {
 pub struct IterationRecord {
     /// Iteration.
     pub iteration: usize,
-    /// $\tfrac12\sum r_i^2$.
+    /// $`\tfrac12\sum r_i^2`$.
     pub cost: f64,
     /// Current added mass.
     pub added_mass: [f64; 6],
@@ -71,15 +74,15 @@ pub struct CalibrationResult {
     pub config: CalibrationConfig,
     /// Identified added mass.
     pub added_mass: [f64; 6],
-    /// Final cost $\tfrac12\sum r_i^2$.
+    /// Final cost $`\tfrac12\sum r_i^2`$.
     pub cost: f64,
     /// RMS relative frequency error over the fitted modes.
     pub rms_rel_error: f64,
-    /// Approximate 1-σ relative uncertainty of each value (from $(J^\top J)^{-1}$ in log space).
+    /// Approximate 1-σ relative uncertainty of each value (from $`(J^\top J)^{-1}`$ in log space).
     pub rel_std: [f64; 6],
-    /// Sensitivity $\|\partial r/\partial q_j\|_2$ at the optimum.
+    /// Sensitivity $`\|\partial r/\partial q_j\|_2`$ at the optimum.
     pub sensitivity: [f64; 6],
-    /// $\|\partial r/\partial a_j\|_2 \cdot m_{self,j}$: the residual change per one
+    /// $`\|\partial r/\partial a_j\|_2 \cdot m_{self,j}`$: the residual change per one
     /// pontoon self-mass (Table 3) of added mass — whether a DOF matters at all.
     pub sensitivity_per_self_mass: [f64; 6],
     /// Iteration history.

@@ -30,7 +30,7 @@ pub struct ModelArgs {
     /// Use the thesis' 1e15 end springs instead of eliminating the end DOFs
     #[arg(long)]
     pub springs: bool,
-    /// Constant girder axial force [N], tension positive
+    /// Constant girder axial force (N), tension positive
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub axial_force: f64,
 }
@@ -72,7 +72,7 @@ pub enum BridgeCommand {
             default_value = "1,2,3,4,5,6,7,10,11,32,34,79"
         )]
         modes: Vec<usize>,
-        /// Scale of the unit-normalised shapes [m]
+        /// Scale of the unit-normalised shapes (m)
         #[arg(long, default_value_t = 200.0)]
         scale: f64,
         #[command(flatten)]
@@ -123,17 +123,17 @@ pub fn build_model(args: &ModelArgs) -> Result<BridgeModel, BridgeError> {
 pub struct ModeRow {
     /// Model mode (1-based).
     pub mode: usize,
-    /// Frequency [Hz].
+    /// Frequency (Hz).
     pub frequency_hz: f64,
-    /// Period [s].
+    /// Period (s).
     pub period_s: f64,
     /// Dominant girder DOF.
     pub dominant_dof: String,
     /// Paired reference mode.
     pub reference_mode: Option<usize>,
-    /// Reference frequency [Hz].
+    /// Reference frequency (Hz).
     pub reference_frequency_hz: Option<f64>,
-    /// Relative frequency error [-].
+    /// Relative frequency error (-).
     pub rel_error: Option<f64>,
     /// MAC of the pair.
     pub mac: Option<f64>,

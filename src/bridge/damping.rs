@@ -1,10 +1,10 @@
 //! Damping (thesis eqs 195–196): Rayleigh structural damping plus the
 //! optional hydrodynamic (potential) damping of the pontoons.
 //!
-//! **Which $M$?** The thesis' global mass $M^G$ holds the pontoon mass *and*
+//! **Which $`M`$?** The thesis' global mass $`M^G`$ holds the pontoon mass *and*
 //! added mass (Table 5: "mass and added mass could be included together
-//! here"), and eq. (195) uses that same $M^G$. [`structural_damping`]
-//! therefore uses the model's $M$ including the added mass by default;
+//! here"), and eq. (195) uses that same $`M^G`$. [`structural_damping`]
+//! therefore uses the model's $`M`$ including the added mass by default;
 //! [`RayleighMass::Structural`] excludes it. The coefficients themselves do
 //! not depend on this choice; only the matrix does.
 
@@ -13,28 +13,28 @@ use faer::Mat;
 use super::assembly::BridgeModel;
 use super::error::BridgeError;
 
-/// Rayleigh coefficients $(a_0, a_1)$.
+/// Rayleigh coefficients $`(a_0, a_1)`$.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rayleigh {
-    /// Mass-proportional coefficient $a_0$ [1/s].
+    /// Mass-proportional coefficient $`a_0`$ [1/s].
     pub a0: f64,
-    /// Stiffness-proportional coefficient $a_1$ [s].
+    /// Stiffness-proportional coefficient $`a_1`$ (s).
     pub a1: f64,
 }
 
-/// Which mass matrix enters $a_0 M$.
+/// Which mass matrix enters $`a_0 M`$.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RayleighMass {
-    /// $M$ with the pontoon added mass (the thesis' $M^G$; default).
+    /// $`M`$ with the pontoon added mass (the thesis' $`M^G`$; default).
     WithAddedMass,
-    /// $M$ without the added mass.
+    /// $`M`$ without the added mass.
     Structural,
 }
 
 impl Rayleigh {
-    /// Eq. (196) at two periods: solve $\xi_k = \tfrac{a_0}{2\omega_k} + \tfrac{a_1\omega_k}{2}$
-    /// for $k = 1, 2$: $a_0 = \dfrac{2\omega_1\omega_2(\xi_1\omega_2 - \xi_2\omega_1)}{\omega_2^2-\omega_1^2}$,
-    /// $a_1 = \dfrac{2(\xi_2\omega_2 - \xi_1\omega_1)}{\omega_2^2-\omega_1^2}$.
+    /// Eq. (196) at two periods: solve $`\xi_k = \tfrac{a_0}{2\omega_k} + \tfrac{a_1\omega_k}{2}`$
+    /// for $`k = 1, 2`$: $`a_0 = \dfrac{2\omega_1\omega_2(\xi_1\omega_2 - \xi_2\omega_1)}{\omega_2^2-\omega_1^2}`$,
+    /// $`a_1 = \dfrac{2(\xi_2\omega_2 - \xi_1\omega_1)}{\omega_2^2-\omega_1^2}`$.
     pub fn from_periods(t1: f64, xi1: f64, t2: f64, xi2: f64) -> Result<Self, BridgeError> {
         for (n, v) in [("T1", t1), ("T2", t2)] {
             if !(v.is_finite() && v > 0.0) {
@@ -67,7 +67,7 @@ impl Rayleigh {
         })
     }
 
-    /// The thesis' choice: $\xi = 0.5\,\%$ at $T = 120$ s and $T = 2$ s.
+    /// The thesis' choice: $`\xi = 0.5\,\%`$ at $`T = 120`$ s and $`T = 2`$ s.
     pub fn thesis() -> Self {
         // constant, valid inputs: cannot fail
         let (t1, t2, xi) = (120.0, 2.0, 0.005);
@@ -80,13 +80,13 @@ impl Rayleigh {
         }
     }
 
-    /// Eq. (196): $\xi(\omega) = \dfrac{a_0}{2\omega} + \dfrac{a_1\omega}{2}$.
+    /// Eq. (196): $`\xi(\omega) = \dfrac{a_0}{2\omega} + \dfrac{a_1\omega}{2}`$.
     pub fn damping_ratio(&self, omega: f64) -> f64 {
         self.a0 / (2.0 * omega) + self.a1 * omega / 2.0
     }
 }
 
-/// Eq. (195), structural part: $C_{Struct} = a_0 M + a_1 K$ (full DOFs).
+/// Eq. (195), structural part: $`C_{Struct} = a_0 M + a_1 K`$ (full DOFs).
 pub fn structural_damping(model: &BridgeModel, r: &Rayleigh, which: RayleighMass) -> Mat<f64> {
     let n = model.n_dofs();
     let mut m = model.m.clone();
@@ -100,7 +100,7 @@ pub fn structural_damping(model: &BridgeModel, r: &Rayleigh, which: RayleighMass
     Mat::from_fn(n, n, |i, j| r.a0 * m[(i, j)] + r.a1 * model.k[(i, j)])
 }
 
-/// Eq. (195): $C^G = C_{Hydro}^G + a_0 M^G + a_1 K^G$.
+/// Eq. (195): $`C^G = C_{Hydro}^G + a_0 M^G + a_1 K^G`$.
 pub fn total_damping(model: &BridgeModel, r: &Rayleigh, which: RayleighMass) -> Mat<f64> {
     let cs = structural_damping(model, r, which);
     let ch = model.hydrodynamic_damping();

@@ -2,9 +2,9 @@
 //! principles; see `derivations/bridge-elements.md` for every place where the
 //! printed matrices differ from the derivation.
 //!
-//! DOF order at each end: $(u_x, u_y, u_z, \theta_x, \theta_y, \theta_z)$ in the
+//! DOF order at each end: $`(u_x, u_y, u_z, \theta_x, \theta_y, \theta_z)`$ in the
 //! element's local axes; node 1 then node 2. Rotations are right-handed about
-//! the local axes, so $\theta_z = v'$ and $\theta_y = -w'$.
+//! the local axes, so $`\theta_z = v'`$ and $`\theta_y = -w'`$.
 
 use nalgebra::{Matrix3, SMatrix};
 
@@ -17,26 +17,26 @@ pub type Matrix12 = SMatrix<f64, 12, 12>;
 /// Section, material and mass properties of a prismatic beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BeamSection {
-    /// Young's modulus $E$ [Pa].
+    /// Young's modulus $`E`$ (Pa).
     pub e: f64,
-    /// Shear modulus $G$ [Pa].
+    /// Shear modulus $`G`$ (Pa).
     pub g: f64,
-    /// Area $A$ [m²].
+    /// Area $`A`$ (m²).
     pub area: f64,
-    /// Second moment of area about local $y$, $I_y$ [m⁴] (vertical bending).
+    /// Second moment of area about local $`y`$, $`I_y`$ (m⁴) (vertical bending).
     pub iy: f64,
-    /// Second moment of area about local $z$, $I_z$ [m⁴] (horizontal bending).
+    /// Second moment of area about local $`z`$, $`I_z`$ (m⁴) (horizontal bending).
     pub iz: f64,
-    /// Torsional constant $J$ [m⁴].
+    /// Torsional constant $`J`$ (m⁴).
     pub j: f64,
-    /// Translational mass per length $m_x = m_y = m_z$ [kg/m].
+    /// Translational mass per length $`m_x = m_y = m_z`$ (kg/m).
     pub mass_per_length: f64,
-    /// Torsional mass moment of inertia per length $m_\theta$ [kg m²/m], about
-    /// the reference (shear-centre) axis, i.e. including $m(e_y^2 + e_z^2)$.
+    /// Torsional mass moment of inertia per length $`m_\theta`$ (kg m²/m), about
+    /// the reference (shear-centre) axis, i.e. including $`m(e_y^2 + e_z^2)`$.
     pub torsional_mass_per_length: f64,
-    /// Shear-centre coordinate $e_y$ relative to the centroid [m] (0 in the model).
+    /// Shear-centre coordinate $`e_y`$ relative to the centroid (m) (0 in the model).
     pub ey: f64,
-    /// Shear-centre coordinate $e_z$ relative to the centroid [m] (0 in the model).
+    /// Shear-centre coordinate $`e_z`$ relative to the centroid (m) (0 in the model).
     pub ez: f64,
 }
 
@@ -66,8 +66,8 @@ impl BeamSection {
         Ok(())
     }
 
-    /// $e_0^2 = i_y^2 + i_z^2 + e_y^2 + e_z^2$ with $i_y^2 = I_y/A$, $i_z^2 = I_z/A$
-    /// (the printed "$i_y^2 + i_z^2 + e_y + e_z$" below eq. 188 lost two exponents).
+    /// $`e_0^2 = i_y^2 + i_z^2 + e_y^2 + e_z^2`$ with $`i_y^2 = I_y/A`$, $`i_z^2 = I_z/A`$
+    /// (the printed "$`i_y^2 + i_z^2 + e_y + e_z`$" below eq. 188 lost two exponents).
     pub fn e0_squared(&self) -> f64 {
         (self.iy + self.iz) / self.area + self.ey * self.ey + self.ez * self.ez
     }
@@ -94,11 +94,13 @@ fn symmetrise_upper(m: &mut Matrix12) {
 }
 
 /// Eqs. (181)–(184): local elastic stiffness of the 12-DOF Euler–Bernoulli beam,
-/// $K_{Ls} = \begin{bmatrix} K_{11} & K_{12} \\ K_{12}^\top & K_{22}\end{bmatrix}$ with, e.g.,
-/// $K_{11} = \mathrm{diag\,blocks}\big(\tfrac{EA}{L}, \tfrac{12EI_z}{L^3}, \tfrac{12EI_y}{L^3},
-/// \tfrac{GJ}{L}, \tfrac{4EI_y}{L}, \tfrac{4EI_z}{L}\big)$ plus the couplings
-/// $K_{u_y\theta_z} = 6EI_z/L^2$, $K_{u_z\theta_y} = -6EI_y/L^2$.
-/// Note $K_{21} = K_{12}^\top$, not $K_{12}$ as printed in eq. (183).
+/// $`K_{Ls} = \begin{bmatrix} K_{11} & K_{12} \\ K_{12}^\top & K_{22}\end{bmatrix}`$ with, e.g.,
+/// ```math
+/// K_{11} = \mathrm{diag\,blocks}\big(\tfrac{EA}{L}, \tfrac{12EI_z}{L^3}, \tfrac{12EI_y}{L^3}, \tfrac{GJ}{L}, \tfrac{4EI_y}{L}, \tfrac{4EI_z}{L}\big)
+/// ```
+/// plus the couplings
+/// $`K_{u_y\theta_z} = 6EI_z/L^2`$, $`K_{u_z\theta_y} = -6EI_y/L^2`$.
+/// Note $`K_{21} = K_{12}^\top`$, not $`K_{12}`$ as printed in eq. (183).
 pub fn local_stiffness(sec: &BeamSection, l: f64) -> Result<Matrix12, BridgeError> {
     sec.validate()?;
     check_length(l)?;
@@ -142,20 +144,20 @@ pub fn local_stiffness(sec: &BeamSection, l: f64) -> Result<Matrix12, BridgeErro
 }
 
 /// Eqs. (185)–(188): local geometric stiffness for a constant axial force
-/// (bending moments $\bar M_y = \bar M_z = 0$, as in all the thesis' analyses).
+/// (bending moments $`\bar M_y = \bar M_z = 0`$, as in all the thesis' analyses).
 ///
-/// **Sign convention:** `axial_force` $N$ is **tension-positive** and the
-/// effective stiffness is $K_{eff} = K + K_G(N)$, so tension stiffens. The
-/// thesis writes $K_{eff} = K - K_{Geom}$ with the same matrix; that agrees
+/// **Sign convention:** `axial_force` $`N`$ is **tension-positive** and the
+/// effective stiffness is $`K_{eff} = K + K_G(N)`$, so tension stiffens. The
+/// thesis writes $`K_{eff} = K - K_{Geom}`$ with the same matrix; that agrees
 /// with its statement "tension increases the stiffness" only if its
-/// $\bar N$ is compression-positive, so $K_{Geom}(\bar N) = K_G(N = -\bar N)$
-/// and $K - K_{Geom}(\bar N) = K + K_G(N)$.
+/// $`\bar N`$ is compression-positive, so $`K_{Geom}(\bar N) = K_G(N = -\bar N)`$
+/// and $`K - K_{Geom}(\bar N) = K + K_G(N)`$.
 ///
-/// With $a = N/L$: $K_{u_y u_y} = \tfrac{6}{5}a$ (printed $36\bar N/30L$),
-/// $K_{u_y\theta_z} = \tfrac{a L}{10}$, $K_{\theta\theta,ii} = \tfrac{2aL^2}{15}$,
-/// $K_{\theta\theta,12} = -\tfrac{aL^2}{30}$ (both planes; the printed $+\bar N L/30$
-/// in the $\theta_y$ entry of eq. 187 has the wrong sign), torsion
-/// $K_{\theta_x\theta_x} = a\,e_0^2$ (printed $\bar N e_0^2$, missing $1/L$).
+/// With $`a = N/L`$: $`K_{u_y u_y} = \tfrac{6}{5}a`$ (printed $`36\bar N/30L`$),
+/// $`K_{u_y\theta_z} = \tfrac{a L}{10}`$, $`K_{\theta\theta,ii} = \tfrac{2aL^2}{15}`$,
+/// $`K_{\theta\theta,12} = -\tfrac{aL^2}{30}`$ (both planes; the printed $`+\bar N L/30`$
+/// in the $`\theta_y`$ entry of eq. 187 has the wrong sign), torsion
+/// $`K_{\theta_x\theta_x} = a\,e_0^2`$ (printed $`\bar N e_0^2`$, missing $`1/L`$).
 pub fn local_geometric_stiffness(
     sec: &BeamSection,
     l: f64,
@@ -201,13 +203,13 @@ pub fn local_geometric_stiffness(
 
 /// Eqs. (189)–(192): consistent mass matrix (Hermite cubics for bending,
 /// linear shape functions for axial and torsional motion), with the
-/// shear-centre eccentricity couplings. With $c = mL/420$:
-/// $M_{u_xu_x} = 140c$, $M_{u_yu_y} = 156c$, $M_{u_y\theta_z} = 22Lc$,
-/// $M_{\theta_z\theta_z} = 4L^2c$, $M_{12}$: $70c, 54c, -13Lc, -3L^2c$;
-/// torsion $\tfrac{m_\theta L}{420}(140, 70)$; eccentric terms
-/// $M_{u_y\theta_x} = -147\,m e_z L/420$, $M_{u_z\theta_x} = 147\,m e_y L/420$, ….
-/// Note $M_{21} = M_{12}^\top$ (not $M_{12}$ as printed in eq. 191) and the
-/// $(\theta_{x1}, \theta_{z2})$ entry is $+14\,m e_z L^2/420$ (printed with a minus).
+/// shear-centre eccentricity couplings. With $`c = mL/420`$:
+/// $`M_{u_xu_x} = 140c`$, $`M_{u_yu_y} = 156c`$, $`M_{u_y\theta_z} = 22Lc`$,
+/// $`M_{\theta_z\theta_z} = 4L^2c`$, $`M_{12}`$: $`70c, 54c, -13Lc, -3L^2c`$;
+/// torsion $`\tfrac{m_\theta L}{420}(140, 70)`$; eccentric terms
+/// $`M_{u_y\theta_x} = -147\,m e_z L/420`$, $`M_{u_z\theta_x} = 147\,m e_y L/420`$, ….
+/// Note $`M_{21} = M_{12}^\top`$ (not $`M_{12}`$ as printed in eq. 191) and the
+/// $`(\theta_{x1}, \theta_{z2})`$ entry is $`+14\,m e_z L^2/420`$ (printed with a minus).
 pub fn local_consistent_mass(sec: &BeamSection, l: f64) -> Result<Matrix12, BridgeError> {
     sec.validate()?;
     check_length(l)?;
@@ -269,8 +271,8 @@ pub fn local_consistent_mass(sec: &BeamSection, l: f64) -> Result<Matrix12, Brid
     Ok(k)
 }
 
-/// Eqs. (193)–(194): the $12\times12$ transformation $T = \mathrm{diag}(R, R, R, R)$
-/// with $u_{Ls} = T\,u_{Gs}$ ($R$'s rows are the local axes in global
+/// Eqs. (193)–(194): the $`12\times12`$ transformation $`T = \mathrm{diag}(R, R, R, R)`$
+/// with $`u_{Ls} = T\,u_{Gs}`$ ($`R`$'s rows are the local axes in global
 /// coordinates).
 pub fn transformation(frame: &Frame) -> Matrix12 {
     let mut t = Matrix12::zeros();
@@ -280,15 +282,15 @@ pub fn transformation(frame: &Frame) -> Matrix12 {
     t
 }
 
-/// Eqs. (193)–(194): $K_{Gs} = T^\top K_{Ls}\,T$ (the printed "$T\,K_{Ls}$" omits
+/// Eqs. (193)–(194): $`K_{Gs} = T^\top K_{Ls}\,T`$ (the printed "$`T\,K_{Ls}`$" omits
 /// the congruence). The same for mass.
 pub fn to_global(frame: &Frame, local: &Matrix12) -> Matrix12 {
     let t = transformation(frame);
     t.transpose() * local * t
 }
 
-/// A nodal $6\times6$ matrix given in a local frame, expressed in global axes:
-/// $P_{Gs} = T_6^\top P_{Ls} T_6$, $T_6 = \mathrm{diag}(R, R)$.
+/// A nodal $`6\times6`$ matrix given in a local frame, expressed in global axes:
+/// $`P_{Gs} = T_6^\top P_{Ls} T_6`$, $`T_6 = \mathrm{diag}(R, R)`$.
 pub fn nodal_to_global(frame: &Frame, local: &SMatrix<f64, 6, 6>) -> SMatrix<f64, 6, 6> {
     let mut t = SMatrix::<f64, 6, 6>::zeros();
     t.fixed_view_mut::<3, 3>(0, 0).copy_from(frame);

@@ -1,14 +1,14 @@
 //! Node coordinates and local axes of the simplified floating bridge
 //! (thesis Section 4.2.2, Table 4; Figs 13–14).
 //!
-//! Global structural axes $(X, Y, Z)$: $Z$ up, origin at the first (South)
-//! girder node. Local girder axes (notes, Fig. 14): $x$ from node $i$ to node
-//! $i+1$, $y = Z \times x$ (horizontal), $z = x \times y$ (up). Pontoon axes:
-//! $x_p = y_g$ (surge across the bridge), $y_p = -x_g$, $z_p = Z$, with the
+//! Global structural axes $`(X, Y, Z)`$: $`Z`$ up, origin at the first (South)
+//! girder node. Local girder axes (notes, Fig. 14): $`x`$ from node $`i`$ to node
+//! $`i+1`$, $`y = Z \times x`$ (horizontal), $`z = x \times y`$ (up). Pontoon axes:
+//! $`x_p = y_g`$ (surge across the bridge), $`y_p = -x_g`$, $`z_p = Z`$, with the
 //! girder direction the mean of the two adjacent elements' horizontal
-//! directions. Column axes: $x_c = Z$ (from the pontoon node up to the girder
-//! node), $y_c = y_g$, $z_c = x_c \times y_c = -x_g$; the column section is
-//! circular ($I_y = I_z$), so the choice of $y_c$ does not change its matrices.
+//! directions. Column axes: $`x_c = Z`$ (from the pontoon node up to the girder
+//! node), $`y_c = y_g`$, $`z_c = x_c \times y_c = -x_g`$; the column section is
+//! circular ($`I_y = I_z`$), so the choice of $`y_c`$ does not change its matrices.
 
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -18,15 +18,15 @@ use super::error::BridgeError;
 /// Parameters of Table 4's procedure.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GeometryParams {
-    /// Arc length of the girder [m] (5000).
+    /// Arc length of the girder (m) (5000).
     pub arc_length: f64,
-    /// Radius of the horizontal arc [m] (5000).
+    /// Radius of the horizontal arc (m) (5000).
     pub arc_radius: f64,
-    /// Pontoon spacing along the arc [m] (100).
+    /// Pontoon spacing along the arc (m) (100).
     pub span: f64,
-    /// Girder element length along the arc [m] (25).
+    /// Girder element length along the arc (m) (25).
     pub elem_length: f64,
-    /// Height of the girder axis above the water plane = column height [m] (14.5).
+    /// Height of the girder axis above the water plane = column height (m) (14.5).
     pub bridge_height: f64,
 }
 
@@ -42,8 +42,8 @@ impl Default for GeometryParams {
     }
 }
 
-/// A right-handed orthonormal frame: rows are the local unit axes $x, y, z$
-/// expressed in global coordinates, so $u_{local} = R\,u_{global}$.
+/// A right-handed orthonormal frame: rows are the local unit axes $`x, y, z`$
+/// expressed in global coordinates, so $`u_{local} = R\,u_{global}`$.
 pub type Frame = Matrix3<f64>;
 
 /// The generated geometry.
@@ -53,7 +53,7 @@ pub struct Geometry {
     pub params: GeometryParams,
     /// Girder node coordinates (global), South to North.
     pub girder_nodes: Vec<Vector3<f64>>,
-    /// Pontoon node coordinates (global, $Z = 0$).
+    /// Pontoon node coordinates (global, $`Z = 0`$).
     pub pontoon_nodes: Vec<Vector3<f64>>,
     /// For each pontoon, the index of the girder node above it.
     pub pontoon_girder_node: Vec<usize>,
@@ -78,7 +78,7 @@ fn whole_ratio(a: f64, b: f64) -> Option<usize> {
     }
 }
 
-/// Frame from a horizontal tangent direction: $x = t$, $y = Z\times x$, $z = x\times y$.
+/// Frame from a horizontal tangent direction: $`x = t`$, $`y = Z\times x`$, $`z = x\times y`$.
 fn girder_frame(tangent: Vector3<f64>) -> Frame {
     let ez = Vector3::z();
     let x = Vector3::new(tangent.x, tangent.y, 0.0).normalize();
@@ -137,9 +137,9 @@ impl GeometryParams {
 
     /// Table 4: generate the girder and pontoon nodes and all local frames.
     ///
-    /// $\theta_k = -\tfrac{L_{arc}}{2R} + k\,\tfrac{L_e}{R}$,
-    /// $X_k = R\sin\theta_k - X_0$, $Y_k = -R\cos\theta_k - Y_0$, $Z_k = h$;
-    /// pontoons under every $(s/L_e)$-th girder node except the two ends, at $Z = 0$.
+    /// $`\theta_k = -\tfrac{L_{arc}}{2R} + k\,\tfrac{L_e}{R}`$,
+    /// $`X_k = R\sin\theta_k - X_0`$, $`Y_k = -R\cos\theta_k - Y_0`$, $`Z_k = h`$;
+    /// pontoons under every $`(s/L_e)`$-th girder node except the two ends, at $`Z = 0`$.
     pub fn generate(&self) -> Result<Geometry, BridgeError> {
         let (elem_per_span, spans) = self.validate()?;
         let n_elem = elem_per_span * spans;
@@ -235,7 +235,7 @@ impl Geometry {
         self.n_girder_nodes() + p
     }
 
-    /// Arc-length coordinate of each girder node [m].
+    /// Arc-length coordinate of each girder node (m).
     pub fn girder_arc_coordinates(&self) -> Vec<f64> {
         (0..self.n_girder_nodes())
             .map(|k| k as f64 * self.params.elem_length)

@@ -1,7 +1,7 @@
 //! Pontoon hydrodynamics: constant (frequency-independent) added mass and
 //! optional potential damping, per pontoon DOF in pontoon local axes
-//! ($x_p$ = surge across the bridge, $y_p$ = sway along it, $z$ heave,
-//! $r_x$ roll = bridge pitch, $r_y$ pitch = bridge roll, $r_z$ yaw).
+//! ($`x_p`$ = surge across the bridge, $`y_p`$ = sway along it, $`z`$ heave,
+//! $`r_x`$ roll = bridge pitch, $`r_y`$ pitch = bridge roll, $`r_z`$ yaw).
 //!
 //! The thesis' frequency-dependent matrices (Fig. 15) are not public; the
 //! added mass here is identified from the author's reference frequencies
@@ -89,12 +89,12 @@ impl PontoonHydro {
         Ok(())
     }
 
-    /// The $6\times6$ diagonal added-mass matrix in pontoon local axes.
+    /// The $`6\times6`$ diagonal added-mass matrix in pontoon local axes.
     pub fn added_mass_matrix(&self) -> SMatrix<f64, 6, 6> {
         SMatrix::<f64, 6, 6>::from_diagonal(&self.added_mass.into())
     }
 
-    /// The $6\times6$ diagonal potential-damping matrix in pontoon local axes.
+    /// The $`6\times6`$ diagonal potential-damping matrix in pontoon local axes.
     pub fn damping_matrix(&self) -> SMatrix<f64, 6, 6> {
         SMatrix::<f64, 6, 6>::from_diagonal(&self.potential_damping.into())
     }

@@ -1,9 +1,9 @@
 //! Modal analysis (thesis Section 4.2.4): the undamped generalised symmetric
-//! eigenproblem $K\varphi = \omega^2 M \varphi$ solved densely with faer.
+//! eigenproblem $`K\varphi = \omega^2 M \varphi`$ solved densely with faer.
 //!
-//! Reduction: $M = LL^\top$ (Cholesky), $C = L^{-1} K L^{-\top}$ (symmetric),
-//! $C y = \lambda y$ (symmetric eigensolver), $\varphi = L^{-\top} y$. Since
-//! $y^\top y = 1$, $\varphi^\top M \varphi = 1$: the modes are mass-normalised.
+//! Reduction: $`M = LL^\top`$ (Cholesky), $`C = L^{-1} K L^{-\top}`$ (symmetric),
+//! $`C y = \lambda y`$ (symmetric eigensolver), $`\varphi = L^{-\top} y`$. Since
+//! $`y^\top y = 1`$, $`\varphi^\top M \varphi = 1`$: the modes are mass-normalised.
 
 use faer::linalg::triangular_solve::{
     solve_lower_triangular_in_place, solve_upper_triangular_in_place,
@@ -17,7 +17,7 @@ use super::error::BridgeError;
 /// The first modes of a model.
 #[derive(Debug, Clone)]
 pub struct Modes {
-    /// Eigenvalues $\omega_k^2$ [rad²/s²], ascending.
+    /// Eigenvalues $`\omega_k^2`$ (rad²/s²), ascending.
     pub omega2: Vec<f64>,
     /// Mass-normalised shapes, one column per mode, over the model's full DOFs
     /// (zero at eliminated support DOFs), global axes.
@@ -35,24 +35,24 @@ impl Modes {
         self.omega2.is_empty()
     }
 
-    /// Circular frequency $\omega_k$ [rad/s].
+    /// Circular frequency $`\omega_k`$ (rad/s).
     pub fn omega(&self, k: usize) -> f64 {
         self.omega2[k].max(0.0).sqrt()
     }
 
-    /// Frequency $f_k = \omega_k / 2\pi$ [Hz].
+    /// Frequency $`f_k = \omega_k / 2\pi`$ (Hz).
     pub fn frequency_hz(&self, k: usize) -> f64 {
         self.omega(k) / std::f64::consts::TAU
     }
 
-    /// Period $T_k = 1/f_k$ [s].
+    /// Period $`T_k = 1/f_k`$ (s).
     pub fn period(&self, k: usize) -> f64 {
         1.0 / self.frequency_hz(k)
     }
 }
 
-/// Section 4.2.4: the `n` lowest eigenpairs of $K\varphi = \omega^2 M\varphi$ for
-/// symmetric $K \succeq 0$, $M \succ 0$, with $\varphi^\top M \varphi = 1$.
+/// Section 4.2.4: the `n` lowest eigenpairs of $`K\varphi = \omega^2 M\varphi`$ for
+/// symmetric $`K \succeq 0`$, $`M \succ 0`$, with $`\varphi^\top M \varphi = 1`$.
 pub fn generalized_eigen(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
@@ -140,7 +140,7 @@ impl BridgeModel {
     }
 
     /// Mode `k`'s girder translations in local axes, stacked
-    /// $(x_0, y_0, z_0, x_1, \dots)$ — the vector compared by MAC.
+    /// $`(x_0, y_0, z_0, x_1, \dots)`$ — the vector compared by MAC.
     pub fn girder_translations(&self, modes: &Modes, k: usize) -> Vec<f64> {
         self.girder_local_shape(modes, k)
             .iter()
@@ -149,7 +149,7 @@ impl BridgeModel {
     }
 
     /// The dominant girder DOF of mode `k` among `x`, `y`, `z` and `rx`
-    /// (torsion measured as the edge displacement $r_x B/2$), by the sum of
+    /// (torsion measured as the edge displacement $`r_x B/2`$), by the sum of
     /// squares over the girder nodes.
     pub fn dominant_dof(&self, modes: &Modes, k: usize) -> &'static str {
         let half_width = 0.5 * 31.0;
@@ -171,8 +171,8 @@ impl BridgeModel {
         names[best]
     }
 
-    /// $\varphi_k^\top (\partial M/\partial a_j) \varphi_k$ for the six pontoon
-    /// added-mass parameters: $\sum_p (T_p \varphi_{k,p})_j^2$ (pontoon local axes).
+    /// $`\varphi_k^\top (\partial M/\partial a_j) \varphi_k`$ for the six pontoon
+    /// added-mass parameters: $`\sum_p (T_p \varphi_{k,p})_j^2`$ (pontoon local axes).
     pub fn added_mass_energy(&self, modes: &Modes, k: usize) -> [f64; 6] {
         let mut out = [0.0; 6];
         for p in 0..self.geometry.n_pontoons() {

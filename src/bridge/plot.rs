@@ -1,4 +1,4 @@
-//! SVG mode-shape plots in global axes, plan ($XY$) and elevation ($XZ$),
+//! SVG mode-shape plots in global axes, plan ($`XY`$) and elevation ($`XZ`$),
 //! like thesis Fig. 20: each mode scaled so its largest translational
 //! component (girder and pontoons) is 1, then multiplied by `scale` metres.
 

@@ -13,9 +13,9 @@ pub const PROPERTIES_JSON: &str = include_str!("../../data/bridge/properties.jso
 pub struct Steel {
     /// Table the values come from.
     pub table: String,
-    /// $E$ [Pa].
+    /// $`E`$ (Pa).
     pub youngs_modulus: f64,
-    /// $G$ [Pa].
+    /// $`G`$ (Pa).
     pub shear_modulus: f64,
 }
 
@@ -24,19 +24,19 @@ pub struct Steel {
 pub struct GirderProps {
     /// Table the values come from.
     pub table: String,
-    /// $A$ [m²].
+    /// $`A`$ (m²).
     pub area: f64,
-    /// $I_y$ [m⁴].
+    /// $`I_y`$ (m⁴).
     pub iy: f64,
-    /// $I_z$ [m⁴].
+    /// $`I_z`$ (m⁴).
     pub iz: f64,
-    /// $J$ [m⁴].
+    /// $`J`$ (m⁴).
     pub j: f64,
-    /// DL + SDL [kg/m].
+    /// DL + SDL (kg/m).
     pub mass_per_length: f64,
-    /// Shear-centre $e_y$ [m].
+    /// Shear-centre $`e_y`$ (m).
     pub shear_centre_ey: f64,
-    /// Shear-centre $e_z$ [m].
+    /// Shear-centre $`e_z`$ (m).
     pub shear_centre_ez: f64,
 }
 
@@ -45,15 +45,15 @@ pub struct GirderProps {
 pub struct ColumnProps {
     /// Table the values come from.
     pub table: String,
-    /// $A$ [m²].
+    /// $`A`$ (m²).
     pub area: f64,
-    /// $I_y$ [m⁴].
+    /// $`I_y`$ (m⁴).
     pub iy: f64,
-    /// $I_z$ [m⁴].
+    /// $`I_z`$ (m⁴).
     pub iz: f64,
-    /// $J$ [m⁴].
+    /// $`J`$ (m⁴).
     pub j: f64,
-    /// Mass per length [kg/m].
+    /// Mass per length (kg/m).
     pub mass_per_length: f64,
 }
 
@@ -84,9 +84,9 @@ pub struct RayleighProps {
     pub section: String,
     /// Damping ratio at both periods.
     pub damping_ratio: f64,
-    /// First period [s].
+    /// First period (s).
     pub period_1: f64,
-    /// Second period [s].
+    /// Second period (s).
     pub period_2: f64,
 }
 
@@ -155,7 +155,7 @@ impl BridgeProperties {
         Ok(())
     }
 
-    /// The girder as a [`BeamSection`]; torsional mass $m_\theta = m (I_y + I_z)/A$ (notes).
+    /// The girder as a [`BeamSection`]; torsional mass $`m_\theta = m (I_y + I_z)/A`$ (notes).
     pub fn girder_section(&self) -> Result<BeamSection, BridgeError> {
         let g = &self.girder;
         if g.area.is_nan() || g.area <= 0.0 {
@@ -175,7 +175,7 @@ impl BridgeProperties {
         })
     }
 
-    /// The column as a [`BeamSection`]; $m_\theta = m (I_y + I_z)/A$.
+    /// The column as a [`BeamSection`]; $`m_\theta = m (I_y + I_z)/A`$.
     pub fn column_section(&self) -> Result<BeamSection, BridgeError> {
         let c = &self.column;
         if c.area.is_nan() || c.area <= 0.0 {

@@ -24,7 +24,7 @@ pub const DEFAULT_CLUSTERS: &[(usize, usize)] = &[(10, 24)];
 /// The reference modal model.
 #[derive(Debug, Clone)]
 pub struct Reference {
-    /// Frequencies [Hz], mode 1 first.
+    /// Frequencies (Hz), mode 1 first.
     pub frequencies: Vec<f64>,
     /// Girder translations (x, y, z stacked per node, local axes), one per mode.
     pub translations: Vec<Vec<f64>>,
@@ -131,7 +131,7 @@ impl Reference {
     }
 }
 
-/// Modal assurance criterion $\mathrm{MAC}(a,b) = \dfrac{(a^\top b)^2}{(a^\top a)(b^\top b)}$.
+/// Modal assurance criterion $`\mathrm{MAC}(a,b) = \dfrac{(a^\top b)^2}{(a^\top a)(b^\top b)}`$.
 pub fn mac(a: &[f64], b: &[f64]) -> f64 {
     let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
     let aa: f64 = a.iter().map(|x| x * x).sum();
@@ -151,7 +151,7 @@ fn orthonormal_basis(vecs: &[&[f64]]) -> DMatrix<f64> {
 }
 
 /// Subspace MAC of two equal-dimension sets: the squared cosines of the
-/// principal angles $\sigma_i^2$ of $Q_a^\top Q_b$, descending.
+/// principal angles $`\sigma_i^2`$ of $`Q_a^\top Q_b`$, descending.
 pub fn principal_cos2(a: &[&[f64]], b: &[&[f64]]) -> Vec<f64> {
     let qa = orthonormal_basis(a);
     let qb = orthonormal_basis(b);
@@ -180,11 +180,11 @@ pub struct PairedMode {
     pub reference: usize,
     /// Paired model mode (1-based).
     pub model: usize,
-    /// Reference frequency [Hz].
+    /// Reference frequency (Hz).
     pub f_reference: f64,
-    /// Paired model frequency [Hz].
+    /// Paired model frequency (Hz).
     pub f_model: f64,
-    /// Relative frequency error $f_{model}/f_{ref} - 1$.
+    /// Relative frequency error $`f_{model}/f_{ref} - 1`$.
     pub rel_error: f64,
     /// MAC of the pair (for clustered modes: of the individually paired modes).
     pub mac: f64,
@@ -205,7 +205,7 @@ pub struct ClusterPairing {
     pub principal_cos2: Vec<f64>,
     /// Subspace MAC = the smallest squared cosine (strict measure).
     pub subspace_mac_min: f64,
-    /// Mean squared cosine $\|Q_r^\top Q_m\|_F^2 / s$.
+    /// Mean squared cosine $`\|Q_r^\top Q_m\|_F^2 / s`$.
     pub subspace_mac_mean: f64,
 }
 

@@ -1,7 +1,7 @@
 //! Audit checks of the quasi-static flutter derivatives (eqs 104–117) and of the
 //! aerodynamic stiffness and damping (eqs 173–174).
 //!
-//! A derivative's error is $|X_{printed} - X_{AD}| / \lVert X_{AD}\rVert$, relative to the norm of
+//! A derivative's error is $`|X_{printed} - X_{AD}| / \lVert X_{AD}\rVert`$, relative to the norm of
 //! all 18 AD derivatives at the sample (a single derivative can pass through zero).
 
 use super::*;
@@ -55,7 +55,7 @@ fn check_a5(s: &Sample) -> Result<Option<Measured>> {
     derivative_error(s, 16)
 }
 
-/// The text after eq. 117: $P_i^* = H_i^* = A_i^* = 0$ for $i = 2, 4, 6$.
+/// The text after eq. 117: $`P_i^* = H_i^* = A_i^* = 0`$ for $`i = 2, 4, 6`$.
 fn check_zero(s: &Sample) -> Result<Option<Measured>> {
     let e = derivatives_jacobian(&s.setting())?;
     let scale = e.norm();
@@ -86,11 +86,11 @@ pub fn sample_frame(s: &Sample) -> Matrix3<f64> {
     rotation_vector_matrix(&(Vector3::new(d[2], -d[0], d[1]) * 1.3))
 }
 
-/// Element length of the K_Ae / C_Ae checks [m].
+/// Element length of the K_Ae / C_Ae checks (m).
 pub const ELEMENT_L: f64 = 12.5;
 
-/// $-L\,\partial F_{Gs}/\partial(\Delta_{Gs}$ or $\dot\Delta_{Gs})$ by AD of the non-linear force, with
-/// $\Delta_{Gw} = T_{GwGs}\Delta_{Gs}$ and $F_{Gs} = T_{GsGw} f_{Gw}$.
+/// $`-L\,\partial F_{Gs}/\partial(\Delta_{Gs}`$ or $`\dot\Delta_{Gs})`$ by AD of the non-linear force, with
+/// $`\Delta_{Gw} = T_{GwGs}\Delta_{Gs}`$ and $`F_{Gs} = T_{GsGw} f_{Gw}`$.
 pub fn element_matrix_by_ad(
     s: &Sample,
     t_gs_ls: &Matrix3<f64>,
@@ -180,7 +180,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["flutter::classic_normal_wind", "flutter::Convention::sign"],
+        code: &["flutter::classic_normal_wind"],
         run: check_classic,
     },
     Check {

@@ -2,29 +2,31 @@
 //! aerodynamic stiffness and damping of an element (eqs 173–174).
 //!
 //! **Scanlan form** (eqs 104–108). In the element's Ls system,
-//! $A_{Scanlan,\Delta,Ls} = T_{LsGw}\,A_{\Delta,Gw}\,T_{GwLs}$ and
-//! $A_{Scanlan,\dot\Delta,Ls} = T_{LsGw}\,A_{\dot\Delta,Gw}\,T_{GwLs}$ (text after eq. 108, with
+//! $`A_{Scanlan,\Delta,Ls} = T_{LsGw}\,A_{\Delta,Gw}\,T_{GwLs}`$ and
+//! $`A_{Scanlan,\dot\Delta,Ls} = T_{LsGw}\,A_{\dot\Delta,Gw}\,T_{GwLs}`$ (text after eq. 108, with
 //! the 6-DOF block transforms of eq. 43), laid out as
-//! $$A_{Scanlan,\Delta,Ls} = \tfrac12\rho U^2k^2\begin{bmatrix}
+//! ```math
+//! A_{Scanlan,\Delta,Ls} = \tfrac12\rho U^2k^2\begin{bmatrix}
 //! 0&0&0&0&0&0\\ 0&P_4^*&P_6^*&BP_3^*&0&0\\ 0&H_6^*&H_4^*&BH_3^*&0&0\\
 //! 0&BA_6^*&BA_4^*&B^2A_3^*&0&0\\ 0&0&0&0&0&0\\ 0&0&0&0&0&0\end{bmatrix},\quad
 //! A_{Scanlan,\dot\Delta,Ls} = \tfrac12\rho Uk\begin{bmatrix}
 //! 0&0&0&0&0&0\\ 0&BP_1^*&BP_5^*&B^2P_2^*&0&0\\ 0&BH_5^*&BH_1^*&B^2H_2^*&0&0\\
-//! 0&B^2A_5^*&B^2A_1^*&B^3A_2^*&0&0\\ 0&0&0&0&0&0\\ 0&0&0&0&0&0\end{bmatrix}$$
-//! (eqs 107–108; rows and columns $x, y, z, r_x, r_y, r_z$ of Ls), with $k = B\omega/U$.
+//! 0&B^2A_5^*&B^2A_1^*&B^3A_2^*&0&0\\ 0&0&0&0&0&0\\ 0&0&0&0&0&0\end{bmatrix}
+//! ```
+//! (eqs 107–108; rows and columns $`x, y, z, r_x, r_y, r_z`$ of Ls), with $`k = B\omega/U`$.
 //!
-//! **k-free scaling.** A quasi-static derivative is $1/k$ or $1/k^2$ times a function of
+//! **k-free scaling.** A quasi-static derivative is $`1/k`$ or $`1/k^2`$ times a function of
 //! (β, θ) and the coefficients (eqs 109–117), so skewwind reports
-//! $k\,X_i^*$ for $i \in \{1, 2, 5\}$ and $k^2 X_i^*$ for $i \in \{3, 4, 6\}$, $X \in \{P, H, A\}$ —
-//! equivalently, their values at $k = 1$ ([`K_SCALING`]).
+//! $`k\,X_i^*`$ for $`i \in \{1, 2, 5\}`$ and $`k^2 X_i^*`$ for $`i \in \{3, 4, 6\}`$, $`X \in \{P, H, A\}`$ —
+//! equivalently, their values at $`k = 1`$ ([`K_SCALING`]).
 //!
 //! **Conventions.** [`Convention::Thesis`] is the thesis' own: the Ls components
-//! $y$ (along the mean wind at β = 0), $z$ (up), $r_x$ (right-hand about the element axis).
-//! [`Convention::Scanlan`] maps them to the classic bridge-aeroelastic signs: drag $D = f_y$,
-//! lift $L = f_z$ (up), moment $M = -m_{rx}$, lateral $p = \Delta_y$, vertical $h = \Delta_z$,
-//! rotation $\alpha = -\Delta_{rx}$ (windward edge up at β = 0). So a derivative changes sign
-//! once for a moment row and once for a rotation column: $P_2^*, P_3^*, H_2^*, H_3^*$ and
-//! $A_1^*, A_4^*, A_5^*, A_6^*$ flip, the rest do not ([`Convention::sign`]).
+//! $`y`$ (along the mean wind at β = 0), $`z`$ (up), $`r_x`$ (right-hand about the element axis).
+//! [`Convention::Scanlan`] maps them to the classic bridge-aeroelastic signs: drag $`D = f_y`$,
+//! lift $`L = f_z`$ (up), moment $`M = -m_{rx}`$, lateral $`p = \Delta_y`$, vertical $`h = \Delta_z`$,
+//! rotation $`\alpha = -\Delta_{rx}`$ (windward edge up at β = 0). So a derivative changes sign
+//! once for a moment row and once for a rotation column: $`P_2^*, P_3^*, H_2^*, H_3^*`$ and
+//! $`A_1^*, A_4^*, A_5^*, A_6^*`$ flip, the rest do not ([`Convention::sign`]).
 
 pub mod checks;
 
@@ -49,7 +51,7 @@ pub const NAMES: [&str; 18] = [
 pub const K_SCALING: &str = "k*X for X in {P,H,A}1,2,5 and k^2*X for X in {P,H,A}3,4,6 \
 (the quasi-static derivatives at k = 1; k = B*omega/U cancels in the forces)";
 
-/// The power of $k$ a derivative is scaled by: 1 for $i \in \{1,2,5\}$, 2 for $i \in \{3,4,6\}$.
+/// The power of $`k`$ a derivative is scaled by: 1 for $`i \in \{1,2,5\}`$, 2 for $`i \in \{3,4,6\}`$.
 pub fn k_power(index: usize) -> i32 {
     match index % 6 {
         0 | 1 | 4 => 1,
@@ -70,7 +72,7 @@ pub fn scaled_name(index: usize) -> String {
 /// (eq 107), its Ls row and column, and the power of B multiplying it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Slot {
-    /// In $A_{Scanlan,\dot\Delta,Ls}$ (eq 108) when true, $A_{Scanlan,\Delta,Ls}$ (eq 107) when false.
+    /// In $`A_{Scanlan,\dot\Delta,Ls}`$ (eq 108) when true, $`A_{Scanlan,\Delta,Ls}`$ (eq 107) when false.
     pub rate: bool,
     /// Ls row (1 = y, 2 = z, 3 = rx).
     pub row: usize,
@@ -141,13 +143,13 @@ pub enum Convention {
     /// The thesis' Ls components (eqs 107–117).
     #[default]
     Thesis,
-    /// Classic Scanlan: $D = f_y$, $L = f_z$, $M = -m_{rx}$, $p = \Delta_y$, $h = \Delta_z$, $\alpha = -\Delta_{rx}$.
+    /// Classic Scanlan: $`D = f_y`$, $`L = f_z`$, $`M = -m_{rx}`$, $`p = \Delta_y`$, $`h = \Delta_z`$, $`\alpha = -\Delta_{rx}`$.
     Scanlan,
 }
 
 impl Convention {
     /// The factor from the thesis' value to this convention's, for derivative `index`:
-    /// $(-1)^{[\text{row} = r_x] + [\text{column} = r_x]}$ for Scanlan.
+    /// $`(-1)^{[\text{row} = r_x] + [\text{column} = r_x]}`$ for Scanlan.
     pub fn sign(&self, index: usize) -> f64 {
         match self {
             Convention::Thesis => 1.0,
@@ -171,15 +173,15 @@ impl Convention {
     }
 }
 
-/// Text after eq. (108): $A_{Ls} = T_{LsGw}\,A_{Gw}\,T_{GwLs}$ with 6-DOF blocks (eq. 43).
+/// Text after eq. (108): $`A_{Ls} = T_{LsGw}\,A_{Gw}\,T_{GwLs}`$ with 6-DOF blocks (eq. 43).
 pub fn to_ls(a_gw: &Matrix6<f64>, wind: &MeanWind) -> Matrix6<f64> {
     let t = block6(&wind.t_ls_gw());
     t * a_gw * t.transpose()
 }
 
 /// Eqs (107)–(108) read backwards: the k-free derivatives from
-/// $A_{Scanlan,\Delta,Ls}$ and $A_{Scanlan,\dot\Delta,Ls}$,
-/// $k^2X^* = A_{\Delta}[r,c] / (\tfrac12\rho U^2 B^n)$ and $kX^* = A_{\dot\Delta}[r,c] / (\tfrac12\rho U B^n)$.
+/// $`A_{Scanlan,\Delta,Ls}`$ and $`A_{Scanlan,\dot\Delta,Ls}`$,
+/// $`k^2X^* = A_{\Delta}[r,c] / (\tfrac12\rho U^2 B^n)`$ and $`kX^* = A_{\dot\Delta}[r,c] / (\tfrac12\rho U B^n)`$.
 pub fn extract(
     a_delta_ls: &Matrix6<f64>,
     a_deltadot_ls: &Matrix6<f64>,
@@ -198,9 +200,9 @@ pub fn extract(
     }))
 }
 
-/// Eqs (107)–(108): $A_{Scanlan,\Delta,Ls}$ and $A_{Scanlan,\dot\Delta,Ls}$ built from the
-/// derivatives $X^* = (\text{k-free value})/k^{n}$ at reduced frequency `k`. The result does
-/// not depend on `k` (the quasi-static $k$ cancels).
+/// Eqs (107)–(108): $`A_{Scanlan,\Delta,Ls}`$ and $`A_{Scanlan,\dot\Delta,Ls}`$ built from the
+/// derivatives $`X^* = (\text{k-free value})/k^{n}`$ at reduced frequency `k`. The result does
+/// not depend on `k` (the quasi-static $`k`$ cancels).
 pub fn scanlan_matrices(
     d: &FlutterDerivatives,
     k: f64,
@@ -234,15 +236,15 @@ pub fn derivatives_jacobian(s: &Setting) -> Result<FlutterDerivatives> {
     Ok(extract(&ad, &add, s.section, s.wind.u()))
 }
 
-/// The derivatives extracted from the printed $A_{\Delta,Gw}$, $A_{\dot\Delta,Gw}$ (eqs 101–103).
+/// The derivatives extracted from the printed $`A_{\Delta,Gw}`$, $`A_{\dot\Delta,Gw}`$ (eqs 101–103).
 pub fn derivatives_from_printed_matrices(s: &Setting) -> Result<FlutterDerivatives> {
     let ad = to_ls(&a_delta_gw_printed(s)?, &s.wind);
     let add = to_ls(&a_deltadot_gw_printed(s)?, &s.wind);
     Ok(extract(&ad, &add, s.section, s.wind.u()))
 }
 
-/// Eqs (109)–(117) as printed (k-free, thesis convention), with $P_i^*$, $H_i^*$, $A_i^*$ for
-/// $i = 2, 4, 6$ set to 0 as the thesis states; $C_{Gw}$ and its derivatives from eqs 85–87.
+/// Eqs (109)–(117) as printed (k-free, thesis convention), with $`P_i^*`$, $`H_i^*`$, $`A_i^*`$ for
+/// $`i = 2, 4, 6`$ set to 0 as the thesis states; $`C_{Gw}`$ and its derivatives from eqs 85–87.
 pub fn derivatives_closed_form(s: &Setting) -> Result<FlutterDerivatives> {
     Ok(closed_form_from_jet(
         s.wind.beta(),
@@ -251,41 +253,49 @@ pub fn derivatives_closed_form(s: &Setting) -> Result<FlutterDerivatives> {
     ))
 }
 
-/// Eqs (109)–(117) from given Gw coefficients $C$ and derivatives $C'^\beta$, $C'^\theta$:
+/// Eqs (109)–(117) from given Gw coefficients $`C`$ and derivatives $`C'^\beta`$, $`C'^\theta`$:
 ///
-/// $kP_1^* = C_{Xu}(-\cos^2\beta\cos^2\theta - 1) + C_{Yv}(2\cos^2\theta-1)\sin\beta\cos\beta/\cos\theta
-/// + C_{Zw}(1-\sin^2\theta\cos^2\beta)\tan\theta + C'^\beta_{Xu}\sin\beta\cos\beta
-/// - C'^\beta_{Yv}\sin^2\beta/\cos\theta - C'^\beta_{Zw}\sin\beta\cos\beta\tan\theta
-/// + C'^\theta_{Xu}\sin\theta\cos^2\beta\cos\theta - C'^\theta_{Yv}\sin\beta\sin\theta\cos\beta
-/// - C'^\theta_{Zw}\sin^2\theta\cos^2\beta$ (109),
+/// ```math
+/// kP_1^* = C_{Xu}(-\cos^2\beta\cos^2\theta - 1) + C_{Yv}(2\cos^2\theta-1)\sin\beta\cos\beta/\cos\theta + C_{Zw}(1-\sin^2\theta\cos^2\beta)\tan\theta + C'^\beta_{Xu}\sin\beta\cos\beta - C'^\beta_{Yv}\sin^2\beta/\cos\theta - C'^\beta_{Zw}\sin\beta\cos\beta\tan\theta + C'^\theta_{Xu}\sin\theta\cos^2\beta\cos\theta - C'^\theta_{Yv}\sin\beta\sin\theta\cos\beta - C'^\theta_{Zw}\sin^2\theta\cos^2\beta
+/// ```
+/// (109),
 ///
-/// $k^2P_3^* = C_{Yv}\sin\beta\cos\beta\tan\theta - C_{Zw}\sin^2\beta/\cos\theta
-/// - C'^\beta_{Xu}\sin\beta\sin\theta\cos\beta + C'^\beta_{Yv}\sin^2\beta\tan\theta
-/// + C'^\beta_{Zw}\sin\beta\sin\theta\cos\beta\tan\theta - C'^\theta_{Xu}\cos^2\beta\cos\theta
-/// + C'^\theta_{Yv}\sin\beta\cos\beta + C'^\theta_{Zw}\sin\theta\cos^2\beta$ (110),
+/// ```math
+/// k^2P_3^* = C_{Yv}\sin\beta\cos\beta\tan\theta - C_{Zw}\sin^2\beta/\cos\theta - C'^\beta_{Xu}\sin\beta\sin\theta\cos\beta + C'^\beta_{Yv}\sin^2\beta\tan\theta + C'^\beta_{Zw}\sin\beta\sin\theta\cos\beta\tan\theta - C'^\theta_{Xu}\cos^2\beta\cos\theta + C'^\theta_{Yv}\sin\beta\cos\beta + C'^\theta_{Zw}\sin\theta\cos^2\beta
+/// ```
+/// (110),
 ///
-/// $kP_5^* = -C_{Xu}\sin\theta\cos\beta\cos\theta + 2C_{Yv}\sin\beta\sin\theta + C_{Zw}(\sin^2\theta+1)\cos\beta
-/// - C'^\theta_{Xu}\cos\beta\cos^2\theta + C'^\theta_{Yv}\sin\beta\cos\theta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta$ (111),
+/// ```math
+/// kP_5^* = -C_{Xu}\sin\theta\cos\beta\cos\theta + 2C_{Yv}\sin\beta\sin\theta + C_{Zw}(\sin^2\theta+1)\cos\beta - C'^\theta_{Xu}\cos\beta\cos^2\theta + C'^\theta_{Yv}\sin\beta\cos\theta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta
+/// ```
+/// (111),
 ///
-/// $kH_1^* = C_{Xu}(\cos^2\theta-2) - C_{Zw}\sin\theta\cos\theta - C'^\theta_{Xu}\sin\theta\cos\theta - C'^\theta_{Zw}\cos^2\theta$ (112),
+/// $`kH_1^* = C_{Xu}(\cos^2\theta-2) - C_{Zw}\sin\theta\cos\theta - C'^\theta_{Xu}\sin\theta\cos\theta - C'^\theta_{Zw}\cos^2\theta`$ (112),
 ///
-/// $k^2H_3^* = -C_{Yv}\sin\beta - C'^\beta_{Xu}\sin\beta\sin\theta\tan\theta - C'^\beta_{Zw}\sin\beta\sin\theta
-/// - C'^\theta_{Xu}\sin\theta\cos\beta - C'^\theta_{Zw}\cos\beta\cos\theta$ (113),
+/// ```math
+/// k^2H_3^* = -C_{Yv}\sin\beta - C'^\beta_{Xu}\sin\beta\sin\theta\tan\theta - C'^\beta_{Zw}\sin\beta\sin\theta - C'^\theta_{Xu}\sin\theta\cos\beta - C'^\theta_{Zw}\cos\beta\cos\theta
+/// ```
+/// (113),
 ///
-/// $kH_5^* = -C_{Xu}\sin\theta\cos\beta\cos\theta + C_{Zw}(\sin^2\theta-2)\cos\beta + C'^\beta_{Xu}\sin\beta\tan\theta
-/// + C'^\beta_{Zw}\sin\beta + C'^\theta_{Xu}\sin^2\theta\cos\beta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta$ (114),
+/// ```math
+/// kH_5^* = -C_{Xu}\sin\theta\cos\beta\cos\theta + C_{Zw}(\sin^2\theta-2)\cos\beta + C'^\beta_{Xu}\sin\beta\tan\theta + C'^\beta_{Zw}\sin\beta + C'^\theta_{Xu}\sin^2\theta\cos\beta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta
+/// ```
+/// (114),
 ///
-/// $kA_1^* = C_{rXu}\sin\beta\sin\theta\cos\theta + 2C_{rYv}\sin\theta\cos\beta + C_{rZw}(\cos^2\theta-2)\sin\beta
-/// + C'^\theta_{rXu}\sin\beta\cos^2\theta + C'^\theta_{rYv}\cos\beta\cos\theta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\theta$ (115),
+/// ```math
+/// kA_1^* = C_{rXu}\sin\beta\sin\theta\cos\theta + 2C_{rYv}\sin\theta\cos\beta + C_{rZw}(\cos^2\theta-2)\sin\beta + C'^\theta_{rXu}\sin\beta\cos^2\theta + C'^\theta_{rYv}\cos\beta\cos\theta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\theta
+/// ```
+/// (115),
 ///
-/// $k^2A_3^* = -C_{rYv}\sin^2\beta\tan\theta - C_{rZw}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rXu}\sin^2\beta\sin\theta
-/// + C'^\beta_{rYv}\sin\beta\cos\beta\tan\theta - C'^\beta_{rZw}\sin^2\beta\sin\theta\tan\theta
-/// + C'^\theta_{rXu}\sin\beta\cos\beta\cos\theta + C'^\theta_{rYv}\cos^2\beta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\beta$ (116),
+/// ```math
+/// k^2A_3^* = -C_{rYv}\sin^2\beta\tan\theta - C_{rZw}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rXu}\sin^2\beta\sin\theta + C'^\beta_{rYv}\sin\beta\cos\beta\tan\theta - C'^\beta_{rZw}\sin^2\beta\sin\theta\tan\theta + C'^\theta_{rXu}\sin\beta\cos\beta\cos\theta + C'^\theta_{rYv}\cos^2\beta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\beta
+/// ```
+/// (116),
 ///
-/// $kA_5^* = C_{rXu}\sin\beta\cos\beta\cos^2\theta + C_{rYv}(\sin^2\beta/\cos\theta + 2\cos^2\beta\cos\theta)
-/// + C_{rZw}\sin\beta\sin^2\theta\cos\beta\tan\theta - C'^\beta_{rXu}\sin^2\beta - C'^\beta_{rYv}\sin\beta\cos\beta/\cos\theta
-/// + C'^\beta_{rZw}\sin^2\beta\tan\theta - C'^\theta_{rXu}\sin\beta\sin\theta\cos\beta\cos\theta
-/// - C'^\theta_{rYv}\sin\theta\cos^2\beta + C'^\theta_{rZw}\sin\beta\sin^2\theta\cos\beta$ (117).
+/// ```math
+/// kA_5^* = C_{rXu}\sin\beta\cos\beta\cos^2\theta + C_{rYv}(\sin^2\beta/\cos\theta + 2\cos^2\beta\cos\theta) + C_{rZw}\sin\beta\sin^2\theta\cos\beta\tan\theta - C'^\beta_{rXu}\sin^2\beta - C'^\beta_{rYv}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rZw}\sin^2\beta\tan\theta - C'^\theta_{rXu}\sin\beta\sin\theta\cos\beta\cos\theta - C'^\theta_{rYv}\sin\theta\cos^2\beta + C'^\theta_{rZw}\sin\beta\sin^2\theta\cos\beta
+/// ```
+/// (117).
 pub fn closed_form_from_jet(beta: f64, theta: f64, j: &Jet) -> FlutterDerivatives {
     let (sb, cb) = beta.sin_cos();
     let (st, ct) = theta.sin_cos();
@@ -359,11 +369,11 @@ pub fn closed_form_from_jet(beta: f64, theta: f64, j: &Jet) -> FlutterDerivative
 
 /// The classic quasi-steady normal-wind derivatives (thesis eq. 39, Ch. 2, with the drag
 /// reference height H = B) in the **Scanlan** convention:
-/// $kP_1^* = -2C_D$, $kP_5^* = C_L - C_D'$, $k^2P_3^* = C_D'$,
-/// $kH_1^* = -(C_L' + C_D)$, $kH_5^* = -2C_L$, $k^2H_3^* = C_L'$,
-/// $kA_1^* = -C_M'$, $kA_5^* = -2C_M$, $k^2A_3^* = C_M'$, all others 0,
-/// with $C_D = C_{Xu}$, $C_L = C_{Zw}$, $C_M = C_{rYv}$ and $' = \partial/\partial\theta$ of the Gw
-/// coefficients at β = 0 (there $Y_v = -x$, so $M = m_{rYv} = -m_{rx}$ and $\alpha = \theta$).
+/// $`kP_1^* = -2C_D`$, $`kP_5^* = C_L - C_D'`$, $`k^2P_3^* = C_D'`$,
+/// $`kH_1^* = -(C_L' + C_D)`$, $`kH_5^* = -2C_L`$, $`k^2H_3^* = C_L'`$,
+/// $`kA_1^* = -C_M'`$, $`kA_5^* = -2C_M`$, $`k^2A_3^* = C_M'`$, all others 0,
+/// with $`C_D = C_{Xu}`$, $`C_L = C_{Zw}`$, $`C_M = C_{rYv}`$ and $`' = \partial/\partial\theta`$ of the Gw
+/// coefficients at β = 0 (there $`Y_v = -x`$, so $`M = m_{rYv} = -m_{rx}`$ and $`\alpha = \theta`$).
 pub fn classic_normal_wind(j_gw: &Jet) -> FlutterDerivatives {
     let (cd, cl, cm) = (j_gw.c[0], j_gw.c[2], j_gw.c[4]);
     let (dd, dl, dm) = (j_gw.d_theta[0], j_gw.d_theta[2], j_gw.d_theta[4]);
@@ -389,8 +399,8 @@ pub fn classic_normal_wind(j_gw: &Jet) -> FlutterDerivatives {
     ])
 }
 
-/// $T_{GsGw} = T_{GsLs}\,T_{LsGw}$: the element's mean-wind axes in the global structural
-/// system, from the element's local frame $T_{GsLs}$ (columns: x, y, z of Ls in Gs).
+/// $`T_{GsGw} = T_{GsLs}\,T_{LsGw}`$: the element's mean-wind axes in the global structural
+/// system, from the element's local frame $`T_{GsLs}`$ (columns: x, y, z of Ls in Gs).
 pub fn t_gs_gw(t_gs_ls: &Matrix3<f64>, wind: &MeanWind) -> Matrix3<f64> {
     t_gs_ls * wind.t_ls_gw()
 }
@@ -424,8 +434,8 @@ fn element_matrix(
     Ok(-(t * a_gw * t.transpose()) * length)
 }
 
-/// Eq. (173): $K_{Ae} = -L\,T_{GsGw}\,A_{\Delta,Gw}\,T_{GwGs}$, the aerodynamic stiffness of an
-/// element of length $L$ in Gs, for a given $A_{\Delta,Gw}$ and the element's frame $T_{GsLs}$.
+/// Eq. (173): $`K_{Ae} = -L\,T_{GsGw}\,A_{\Delta,Gw}\,T_{GwGs}`$, the aerodynamic stiffness of an
+/// element of length $`L`$ in Gs, for a given $`A_{\Delta,Gw}`$ and the element's frame $`T_{GsLs}`$.
 pub fn k_ae(
     a_delta_gw: &Matrix6<f64>,
     t_gs_ls: &Matrix3<f64>,
@@ -435,7 +445,7 @@ pub fn k_ae(
     element_matrix(a_delta_gw, t_gs_ls, wind, length)
 }
 
-/// Eq. (174): $C_{Ae} = -L\,T_{GsGw}\,A_{\dot\Delta,Gw}\,T_{GwGs}$, the aerodynamic damping.
+/// Eq. (174): $`C_{Ae} = -L\,T_{GsGw}\,A_{\dot\Delta,Gw}\,T_{GwGs}`$, the aerodynamic damping.
 pub fn c_ae(
     a_deltadot_gw: &Matrix6<f64>,
     t_gs_ls: &Matrix3<f64>,
@@ -467,13 +477,13 @@ pub fn beta_grid_deg(step_deg: f64) -> Result<Vec<f64>> {
     Ok((0..=n).map(|i| i as f64 * step_deg).collect())
 }
 
-/// Mean speed the tables are evaluated at [m/s] (the k-free derivatives do not depend on it).
+/// Mean speed the tables are evaluated at (m/s) (the k-free derivatives do not depend on it).
 pub const TABLE_U: f64 = crate::golden::GOLDEN_U;
 
 /// One row of a flutter table: β, AD derivatives and closed forms, in a convention.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
-    /// β [deg].
+    /// β (deg).
     pub beta_deg: f64,
     /// From the AD Jacobians.
     pub jacobian: FlutterDerivatives,
@@ -590,9 +600,9 @@ pub fn table(
     }
 }
 
-/// θ values of the golden flutter tables [deg].
+/// θ values of the golden flutter tables (deg).
 pub const GOLDEN_THETA_DEG: [f64; 3] = [-5.0, 0.0, 5.0];
-/// β step of the golden flutter tables [deg].
+/// β step of the golden flutter tables (deg).
 pub const GOLDEN_BETA_STEP_DEG: f64 = 5.0;
 
 /// The golden flutter table at θ (what `skewwind flutter --coefficients example --theta θ`

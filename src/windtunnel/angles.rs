@@ -7,21 +7,21 @@
 
 use crate::scalar::{atan2, c, Real};
 
-/// Eqs (202)–(203): (β, θ) [rad] from the rig's β_{rx=0} and rx [rad], valid for
+/// Eqs (202)–(203): (β, θ) (rad) from the rig's β_{rx=0} and rx (rad), valid for
 /// β_{rx=0}, rx ∈ ]−90°, 90°[:
-/// $\beta = \arctan\frac{\tan\beta_{rx=0}}{\cos rx}$, $\theta = -\arcsin(\cos\beta_{rx=0}\sin rx)$.
+/// $`\beta = \arctan\frac{\tan\beta_{rx=0}}{\cos rx}`$, $`\theta = -\arcsin(\cos\beta_{rx=0}\sin rx)`$.
 pub fn beta_theta_from_rig(beta_rx0: f64, rx: f64) -> (f64, f64) {
     let beta = (beta_rx0.tan() / rx.cos()).atan();
     let theta = -(beta_rx0.cos() * rx.sin()).asin();
     (beta, theta)
 }
 
-/// Eq. (204): $\theta_{yz} = -rx$ for the rig.
+/// Eq. (204): $`\theta_{yz} = -rx`$ for the rig.
 pub fn theta_yz_rig(rx: f64) -> f64 {
     -rx
 }
 
-/// Eq. (205) as printed: $\theta_{yz} = \arcsin\frac{\sin\theta}{\sqrt{1-\sin^2\beta\cos^2\theta}}$.
+/// Eq. (205) as printed: $`\theta_{yz} = \arcsin\frac{\sin\theta}{\sqrt{1-\sin^2\beta\cos^2\theta}}`$.
 /// Undefined (`None`) at β = ±90°, θ = 0, where the projection onto the yz plane vanishes.
 pub fn theta_yz_printed(beta: f64, theta: f64) -> Option<f64> {
     let (sb, ct) = (beta.sin(), theta.cos());
@@ -33,9 +33,9 @@ pub fn theta_yz_printed(beta: f64, theta: f64) -> Option<f64> {
 }
 
 /// Eq. (205) in the equivalent, better-conditioned form used by the 2D model,
-/// $\theta_{yz} = \operatorname{atan2}(\sin\theta, \cos\theta\,|\cos\beta|)$ (the same angle:
-/// $\sin\theta_{yz} = U_z/\sqrt{U_y^2+U_z^2}$ with $U_y = U\cos\theta\cos\beta$,
-/// $U_z = U\sin\theta$, and θ_yz ∈ [−90°, 90°] as eq. 205's arcsin). Generic over the
+/// $`\theta_{yz} = \operatorname{atan2}(\sin\theta, \cos\theta\,|\cos\beta|)`$ (the same angle:
+/// $`\sin\theta_{yz} = U_z/\sqrt{U_y^2+U_z^2}`$ with $`U_y = U\cos\theta\cos\beta`$,
+/// $`U_z = U\sin\theta`$, and θ_yz ∈ [−90°, 90°] as eq. 205's arcsin). Generic over the
 /// scalar; the caller keeps away from β = ±90°, θ = 0.
 pub fn theta_yz<D: Real>(beta: D, theta: D) -> D {
     let cb = beta.cos();
@@ -43,21 +43,21 @@ pub fn theta_yz<D: Real>(beta: D, theta: D) -> D {
     atan2(theta.sin(), theta.cos() * cb)
 }
 
-/// Eq. (210) squared: $U_{yz}^2/U^2 = 1-\sin^2\beta\cos^2\theta$, computed as
-/// $\cos^2\theta\cos^2\beta + \sin^2\theta$ (the same number, without the cancellation
+/// Eq. (210) squared: $`U_{yz}^2/U^2 = 1-\sin^2\beta\cos^2\theta`$, computed as
+/// $`\cos^2\theta\cos^2\beta + \sin^2\theta`$ (the same number, without the cancellation
 /// near β = ±90°, θ = 0).
 pub fn u_yz_sq_ratio<D: Real>(beta: D, theta: D) -> D {
     let (cb, ct, st) = (beta.cos(), theta.cos(), theta.sin());
     ct * ct * cb * cb + st * st
 }
 
-/// Eq. (210) as printed: $U_{yz}/U = \sqrt{1-\sin^2\beta\cos^2\theta}$.
+/// Eq. (210) as printed: $`U_{yz}/U = \sqrt{1-\sin^2\beta\cos^2\theta}`$.
 pub fn u_yz_ratio_printed(beta: f64, theta: f64) -> f64 {
     let (sb, ct) = (beta.sin(), theta.cos());
     (1.0 - sb * sb * ct * ct).max(0.0).sqrt()
 }
 
-/// Eq. (210): $U_{yz}/U$, generic.
+/// Eq. (210): $`U_{yz}/U`$, generic.
 pub fn u_yz_ratio<D: Real>(beta: D, theta: D) -> D {
     u_yz_sq_ratio(beta, theta).sqrt()
 }

@@ -1,23 +1,23 @@
 //! Least-squares fits of eq. (214) polynomials, free and with the Table 20 constraints.
 //!
-//! $P(\beta,\theta) = \sum_{i\le n_\beta}\sum_{j\le n_\theta} c_{ij}\beta^i\theta^j$, β and θ
-//! in radians (the stored $c_{ij}$). Internally the fit works in the scaled variables
-//! $b = \beta/S$, $t = \theta/S$ with $S = \pi/2$, so that the constraints sit at
-//! $b \in \{0, 1\}$, $t \in \{-1, 0, 1\}$ with integer entries; $a_{ij} = c_{ij}S^{i+j}$
+//! $`P(\beta,\theta) = \sum_{i\le n_\beta}\sum_{j\le n_\theta} c_{ij}\beta^i\theta^j`$, β and θ
+//! in radians (the stored $`c_{ij}`$). Internally the fit works in the scaled variables
+//! $`b = \beta/S`$, $`t = \theta/S`$ with $`S = \pi/2`$, so that the constraints sit at
+//! $`b \in \{0, 1\}`$, $`t \in \{-1, 0, 1\}`$ with integer entries; $`a_{ij} = c_{ij}S^{i+j}`$
 //! (a pure scaling: the least-squares optimum is the same, only the conditioning changes).
 //!
-//! **Free fit**: $\min_a\lVert Xa - y\rVert$ by Householder QR with column pivoting
+//! **Free fit**: $`\min_a\lVert Xa - y\rVert`$ by Householder QR with column pivoting
 //! (faer `ColPivQr`) of the column-equilibrated design: backward stable, it never forms
-//! $X^TX$ (the thesis' Hessian $2A^TA$ squares the condition number), and its pivoted
+//! $`X^TX`$ (the thesis' Hessian $`2A^TA`$ squares the condition number), and its pivoted
 //! diagonal reveals a rank-deficient design, which is reported instead of solved.
 //!
-//! **Constrained fit** (null-space method): the constraints are linear, $Aa = r$. The
-//! SVD of $A$ (faer) gives its numerical rank $\rho$ — singular values above
-//! [`RANK_TOL`]·σ_max — the minimum-norm particular solution $a_p$ and an orthonormal
-//! basis $N$ of $\ker A$; the redundant rows (Table 20's *3) cost nothing. If
-//! $\lVert Aa_p - r\rVert$ exceeds [`CONSISTENCY_TOL`] the constraints are inconsistent
-//! and the rows that cannot be met are named. Otherwise $a = a_p + Nz$ with
-//! $\min_z\lVert XNz - (y - Xa_p)\rVert$ solved as the free fit. The constraints then hold
+//! **Constrained fit** (null-space method): the constraints are linear, $`Aa = r`$. The
+//! SVD of $`A`$ (faer) gives its numerical rank $`\rho`$ — singular values above
+//! [`RANK_TOL`]·σ_max — the minimum-norm particular solution $`a_p`$ and an orthonormal
+//! basis $`N`$ of $`\ker A`$; the redundant rows (Table 20's *3) cost nothing. If
+//! $`\lVert Aa_p - r\rVert`$ exceeds [`CONSISTENCY_TOL`] the constraints are inconsistent
+//! and the rows that cannot be met are named. Otherwise $`a = a_p + Nz`$ with
+//! $`\min_z\lVert XNz - (y - Xa_p)\rVert`$ solved as the free fit. The constraints then hold
 //! to rounding whatever the data.
 
 use crate::coefficients::polynomial::Term;
@@ -26,20 +26,20 @@ use faer::linalg::solvers::SolveLstsq;
 use faer::Mat;
 use std::f64::consts::FRAC_PI_2;
 
-/// The scale of both variables: $b = \beta/S$, $t = \theta/S$.
+/// The scale of both variables: $`b = \beta/S`$, $`t = \theta/S`$.
 pub const SCALE: f64 = FRAC_PI_2;
 /// Relative tolerance on the singular values of the constraint matrix for its rank.
 /// Its entries are small integers, so the gap is ~14 decades wide; any value in
 /// 1e-13 … 1e-3 gives the same rank.
 pub const RANK_TOL: f64 = 1e-10;
-/// Largest constraint residual $|(Aa_p - r)_k|$, relative to $1 + \lVert r\rVert_\infty$,
+/// Largest constraint residual $`|(Aa_p - r)_k|`$, relative to $`1 + \lVert r\rVert_\infty`$,
 /// accepted as consistent.
 pub const CONSISTENCY_TOL: f64 = 1e-9;
 /// Relative tolerance on the pivoted diagonal of R (design equilibrated to unit columns)
 /// below which the data are said not to determine the fit.
 pub const DESIGN_TOL: f64 = 1e-11;
 
-/// "Max" degrees in β and θ (eq. 214 sense: every $\beta^i\theta^j$, i ≤ n_β, j ≤ n_θ).
+/// "Max" degrees in β and θ (eq. 214 sense: every $`\beta^i\theta^j`$, i ≤ n_β, j ≤ n_θ).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Degree {
     /// Highest power of β.
@@ -61,7 +61,7 @@ impl Degree {
     pub fn is_empty(&self) -> bool {
         false
     }
-    /// Index of $c_{ij}$ in the coefficient vector (β-major, as eq. 216 for n = 2).
+    /// Index of $`c_{ij}`$ in the coefficient vector (β-major, as eq. 216 for n = 2).
     pub fn index(&self, i: u32, j: u32) -> usize {
         i as usize * (self.theta as usize + 1) + j as usize
     }
@@ -108,7 +108,7 @@ pub fn constraint_text(no: u8) -> &'static str {
         .unwrap_or("?")
 }
 
-/// The rows $(A_k, r_k)$ of constraint `no` in the scaled coefficients $a_{ij}$.
+/// The rows $`(A_k, r_k)`$ of constraint `no` in the scaled coefficients $`a_{ij}`$.
 ///
 /// "For all θ" (or all β) constraints are polynomial identities: every power of the free
 /// variable must vanish, one row per power.
@@ -186,9 +186,9 @@ pub struct PolyFit {
     pub degree: Degree,
     /// Table 20 constraints imposed.
     pub constraints: Vec<u8>,
-    /// $c_{ij}$ (β, θ in radians), every (i, j) of the degree.
+    /// $`c_{ij}`$ (β, θ in radians), every (i, j) of the degree.
     pub terms: Vec<Term>,
-    /// Coefficient of determination on the fitted data, $1 - SS_{res}/SS_{tot}$.
+    /// Coefficient of determination on the fitted data, $`1 - SS_{res}/SS_{tot}`$.
     pub r2: f64,
     /// Residual sum of squares.
     pub rss: f64,
@@ -198,7 +198,7 @@ pub struct PolyFit {
     pub constraint_rows: usize,
     /// Rank of the constraint rows.
     pub constraint_rank: usize,
-    /// $\min_k |R_{kk}| / |R_{00}|$ of the pivoted QR of the equilibrated reduced design
+    /// $`\min_k |R_{kk}| / |R_{00}|`$ of the pivoted QR of the equilibrated reduced design
     /// (1 when nothing is left to fit): how far the fit is from rank deficiency.
     pub design_ratio: f64,
 }
@@ -213,7 +213,7 @@ impl PolyFit {
     }
 }
 
-/// $R^2 = 1 - \sum (y-\hat y)^2 / \sum (y-\bar y)^2$.
+/// $`R^2 = 1 - \sum (y-\hat y)^2 / \sum (y-\bar y)^2`$.
 pub fn r_squared(y: &[f64], fitted: &[f64]) -> f64 {
     let mean = y.iter().sum::<f64>() / y.len() as f64;
     let ss_tot: f64 = y.iter().map(|v| (v - mean).powi(2)).sum();
@@ -221,7 +221,7 @@ pub fn r_squared(y: &[f64], fitted: &[f64]) -> f64 {
     1.0 - ss_res / ss_tot
 }
 
-/// Fit eq. (214) of degree `deg` to the points `(β_k, θ_k)` [rad] → `y_k` under the
+/// Fit eq. (214) of degree `deg` to the points `(β_k, θ_k)` (rad) → `y_k` under the
 /// Table 20 constraints `constraints` (empty: a free fit).
 pub fn fit_polynomial(
     component: &str,

@@ -40,18 +40,18 @@ pub const TABLE_FILES: [(&str, u32); 7] = [
 pub struct TestAngles {
     /// Test number (the transcriber's numbering, see `data/windtunnel/README.md`).
     pub test: u32,
-    /// Initial yaw of the rig β_{rx=0} [deg].
+    /// Initial yaw of the rig β_{rx=0} (deg).
     pub beta_rx0_deg: f64,
-    /// Rotation of the girder about its x axis rx [deg].
+    /// Rotation of the girder about its x axis rx (deg).
     pub rx_deg: f64,
-    /// β as printed in Table 13 [deg] (2 decimals).
+    /// β as printed in Table 13 (deg) (2 decimals).
     pub beta_printed_deg: f64,
-    /// θ as printed in Table 13 [deg] (2 decimals).
+    /// θ as printed in Table 13 (deg) (2 decimals).
     pub theta_printed_deg: f64,
 }
 
 impl TestAngles {
-    /// β and θ [rad] by eqs (202)–(203) from the rig angles (not the rounded print).
+    /// β and θ (rad) by eqs (202)–(203) from the rig angles (not the rounded print).
     pub fn beta_theta(&self) -> (f64, f64) {
         angles::beta_theta_from_rig(self.beta_rx0_deg.to_radians(), self.rx_deg.to_radians())
     }
@@ -78,7 +78,7 @@ pub struct Dataset {
 }
 
 impl Dataset {
-    /// β and θ [rad] of every test by eqs (202)–(203).
+    /// β and θ (rad) of every test by eqs (202)–(203).
     pub fn angles(&self) -> Vec<(f64, f64)> {
         self.tests.iter().map(TestAngles::beta_theta).collect()
     }

@@ -3,11 +3,11 @@
 //! A [`FittedModel`] is one of the thesis' three skew-wind approaches, each optionally
 //! extended from β ∈ [0°, 90°] to ]−180°, 180°] by eq. (213) ([`super::symmetry`]):
 //!
-//! * **bivariate** (3D approach, eq. 209): six eq. (214) polynomials $P_k(\beta^*,\theta)$,
+//! * **bivariate** (3D approach, eq. 209): six eq. (214) polynomials $`P_k(\beta^*,\theta)`$,
 //!   free or constrained by Table 20;
-//! * **2d** (eq. 211): $C_k = P_k(\theta_{yz})\,U_{yz}^2/U^2$ for k = y, z, rx, 0 otherwise,
-//!   with $P_k$ a univariate fit at β = 0 — singular at β = ±90°, θ ≠ 0 (an error);
-//! * **cosine** (eq. 212): $C_k = P_k(\theta)\cos^2\beta$ for k = y, z, rx, 0 otherwise.
+//! * **2d** (eq. 211): $`C_k = P_k(\theta_{yz})\,U_{yz}^2/U^2`$ for k = y, z, rx, 0 otherwise,
+//!   with $`P_k`$ a univariate fit at β = 0 — singular at β = ±90°, θ ≠ 0 (an error);
+//! * **cosine** (eq. 212): $`C_k = P_k(\theta)\cos^2\beta`$ for k = y, z, rx, 0 otherwise.
 //!
 //! # File schema, version 2
 //! ```json
@@ -17,8 +17,8 @@
 //!  "curves": {"Cy": [[j, c], ...], "Cz": [...], "Crx": [...]},   // 2d and cosine only
 //!  "fit": {...}}                                                 // optional provenance
 //! ```
-//! `components` are $c_{ij}$ of $\beta^{*i}\theta^j$, `curves` are $c_j$ of $\theta^j$
-//! (2d: of $\theta_{yz}^j$), angles in radians. `fit` (data, method, constraints,
+//! `components` are $`c_{ij}`$ of $`\beta^{*i}\theta^j`$, `curves` are $`c_j`$ of $`\theta^j`$
+//! (2d: of $`\theta_{yz}^j`$), angles in radians. `fit` (data, method, constraints,
 //! degrees, R²) is carried along but never read. Unknown keys, a missing or extra
 //! block, and every malformation of the version-1 schema are errors. Files without
 //! `version` (or with `"version": 1`) are version 1 ([`crate::coefficients::Polynomial`]).
@@ -73,7 +73,7 @@ pub struct FittedModel {
     name: String,
     approach: Approach,
     symmetry: Symmetry,
-    /// Bivariate: $c_{ij}$ per component. 2D / cosine: the curves as terms with i = 0 for
+    /// Bivariate: $`c_{ij}`$ per component. 2D / cosine: the curves as terms with i = 0 for
     /// y, z, rx (the other components empty).
     terms: [Vec<Term>; 6],
     fit: Option<Value>,

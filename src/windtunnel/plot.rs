@@ -66,7 +66,7 @@ struct View {
     file: String,
     x_label: &'static str,
     xs: Vec<f64>,
-    /// (label, fixed other angle [deg]) of each curve.
+    /// (label, fixed other angle (deg)) of each curve.
     curves: Vec<(String, f64)>,
     vs_beta: bool,
 }

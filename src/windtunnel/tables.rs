@@ -8,7 +8,7 @@ use crate::golden::sig10;
 
 /// Table 13 reproduced: β, θ by eqs (202)–(203) against the print, θ_yz by eq. (205)
 /// against eq. (204), U_yz/U by eq. (210). Returns the text and the largest
-/// |computed − printed| over β and θ [deg].
+/// |computed − printed| over β and θ (deg).
 pub fn table13(data: &Dataset) -> (String, f64) {
     let mut out = String::from(
         "# Table 13 reproduced by eqs 202-203 from (beta_rx0, rx); theta_yz by eq 205 (= -rx, eq 204); U_yz/U by eq 210\n\

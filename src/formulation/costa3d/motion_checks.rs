@@ -3,7 +3,7 @@
 //! Each check differentiates a non-linear definition exactly (forward-mode AD at rest:
 //! no turbulence, no displacement, no velocity) and compares value and Jacobians with the
 //! printed linear form. The Jacobians are taken in three passes, with respect to the
-//! turbulence $a_{Gw}$ (3 columns), $\Delta_{Gw}$ (6) and $\dot\Delta_{Gw}$ (6), so no dual
+//! turbulence $`a_{Gw}`$ (3 columns), $`\Delta_{Gw}`$ (6) and $`\dot\Delta_{Gw}`$ (6), so no dual
 //! number carries more than 6 derivatives.
 
 use super::a_b_gw_jacobian;
@@ -119,7 +119,7 @@ fn check_u2(s: &Sample) -> Result<Option<Measured>> {
     Ok(Some(Measured::printed(rel_err(&p, &e))))
 }
 
-/// Value and Jacobian at $r = 0$ of a rotation map, flattened.
+/// Value and Jacobian at $`r = 0`$ of a rotation map, flattened.
 fn rotation_jet(f: impl Fn(&Vector3<DualSVec64<3>>) -> Matrix3<DualSVec64<3>>) -> Result<Vec<f64>> {
     let (v, j) =
         jacobian::<3, 9, crate::Error>(|r| Ok(flat9(&f(&r))), &SVector::<f64, 3>::zeros())?;
@@ -198,7 +198,7 @@ fn check_eq103_claim(s: &Sample) -> Result<Option<Measured>> {
 /// Scalings ε of the second-order check.
 pub const EPSILONS: [f64; 5] = [0.08, 0.04, 0.02, 0.01, 0.005];
 
-/// $\lVert\tilde{\tilde f}_b(\varepsilon m) - (A_b a + A_\Delta\Delta + A_{\dot\Delta}\dot\Delta)\varepsilon\rVert$
+/// $`\lVert\tilde{\tilde f}_b(\varepsilon m) - (A_b a + A_\Delta\Delta + A_{\dot\Delta}\dot\Delta)\varepsilon\rVert`$
 /// for each ε of [`EPSILONS`], with the printed eq. (98) linear force.
 pub fn linearisation_errors(s: &Sample) -> Result<Vec<f64>> {
     let st = s.setting();
