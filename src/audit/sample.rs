@@ -37,6 +37,9 @@ pub struct Sample {
     pub direction: Vector3<f64>,
     /// Whether the model is periodic in β (finite perturbations may cross ±180°).
     pub periodic: bool,
+    /// A seed of this sample's own, for checks that draw further random inputs
+    /// (e.g. element properties for the structural checks); deterministic.
+    pub seed: u64,
 }
 
 impl Sample {
@@ -59,6 +62,7 @@ impl Sample {
             model: Arc::new(TrigModel::random(model_seed)),
             direction,
             periodic: true,
+            seed: model_seed,
         })
     }
 
@@ -70,6 +74,9 @@ impl Sample {
             model,
             direction: Vector3::new(0.6, 0.64, 0.48),
             periodic,
+            seed: (wind.beta().to_bits()
+                ^ wind.theta().to_bits().rotate_left(17)
+                ^ wind.u().to_bits().rotate_left(41)),
         }
     }
 
@@ -91,6 +98,11 @@ impl Sample {
             self.wind.u(),
             self.model.model_name()
         )
+    }
+
+    /// A deterministic random generator for this sample (independent of its model's draws).
+    pub fn rng(&self) -> SmallRng {
+        SmallRng::seed_from_u64(self.seed ^ 0x5851_f42d_4c95_7f2d)
     }
 
     /// Whether a finite change of β by up to `margin` (rad) may cross the ±180° seam of a
