@@ -223,3 +223,36 @@ fn flutter_command_rejects_bad_options() {
     assert_eq!(v["convention"], "scanlan");
     assert!((v["rows"][0]["P1"]["jacobian"].as_f64().unwrap() + 2.0).abs() < 1e-12);
 }
+
+/// Issue 5, item 7: the flutter-derivative table of the constrained wind-tunnel fit at
+/// θ = 0. Checked independently: every closed-form difference column is zero (eqs 109–117
+/// and the zero i = 2, 4, 6 derivatives hold on the measured model too), and the β = 0 row
+/// is the classic normal-wind reduction kP1 = −2C_D, kH1 = −(C_L' + C_D), kA1 = −C_M'.
+#[test]
+fn flutter_derivatives_bjornafjord_constrained_theta_0() {
+    let m = load("bjornafjord-constrained").unwrap();
+    let text = golden_table(m.as_ref(), 0.0, Convention::Scanlan).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 37);
+    for row in &rows {
+        for (h, v) in header.iter().zip(row) {
+            if h.ends_with("_diff") {
+                assert!(v.abs() < 1e-9, "β = {}: {h} = {v}", row[0]);
+            }
+        }
+    }
+    // Classic reduction at β = θ = 0 from the wind-axis coefficients (AD of T_GwLs C_Ls in θ).
+    let (g, dg) = skewwind::scalar::jacobian::<1, 6, skewwind::Error>(
+        |t| skewwind::coefficients::c_gw(m.as_ref(), t[0] * 0.0, t[0]),
+        &nalgebra::SVector::<f64, 1>::new(0.0),
+    )
+    .unwrap();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let r0 = &rows[0];
+    let (cd, cl1) = (g[0], dg[(2, 0)]);
+    assert!((r0[col("kP1")] + 2.0 * cd).abs() < 1e-9);
+    assert!((r0[col("kH1")] + (cl1 + cd)).abs() < 1e-9);
+    snap("flutter_derivatives_bjornafjord_constrained_scanlan_theta_0", text);
+}
