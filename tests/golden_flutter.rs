@@ -234,7 +234,9 @@ fn flutter_derivatives_bjornafjord_constrained_theta_0() {
     let text = golden_table(m.as_ref(), 0.0, Convention::Scanlan).unwrap();
     let mut lines = text.lines().filter(|l| !l.starts_with('#'));
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), 37);
     for row in &rows {
         for (h, v) in header.iter().zip(row) {
@@ -254,5 +256,8 @@ fn flutter_derivatives_bjornafjord_constrained_theta_0() {
     let (cd, cl1) = (g[0], dg[(2, 0)]);
     assert!((r0[col("kP1")] + 2.0 * cd).abs() < 1e-9);
     assert!((r0[col("kH1")] + (cl1 + cd)).abs() < 1e-9);
-    snap("flutter_derivatives_bjornafjord_constrained_scanlan_theta_0", text);
+    snap(
+        "flutter_derivatives_bjornafjord_constrained_scanlan_theta_0",
+        text,
+    );
 }

@@ -102,18 +102,15 @@ impl Polynomial {
             path: origin.to_string(),
             message,
         };
-        let root: Value =
-            serde_json::from_str(text).map_err(|e| err(format!("not valid JSON: {e}")))?;
+        let root = parse_object(
+            text,
+            origin,
+            &["system", "components", "version"],
+            "expected \"system\" and \"components\"",
+        )?;
         let obj = root
             .as_object()
             .ok_or_else(|| err("the top level must be a JSON object".into()))?;
-        for key in obj.keys() {
-            if key != "system" && key != "components" && key != "version" {
-                return Err(err(format!(
-                    "unknown key \"{key}\" (expected \"system\" and \"components\")"
-                )));
-            }
-        }
         match file_version(&root, origin)? {
             1 => {}
             v => {
@@ -151,6 +148,24 @@ impl Polynomial {
         }
         serde_json::json!({"system": "Ls", "components": comps})
     }
+}
+
+/// Parse a coefficient file's text into a JSON object whose keys are all in `allowed`
+/// (`expected` says what is allowed, for the error). Shared by every file version.
+pub fn parse_object(text: &str, origin: &str, allowed: &[&str], expected: &str) -> Result<Value> {
+    let err = |message: String| Error::CoefficientFile {
+        path: origin.to_string(),
+        message,
+    };
+    let root: Value =
+        serde_json::from_str(text).map_err(|e| err(format!("not valid JSON: {e}")))?;
+    let obj = root
+        .as_object()
+        .ok_or_else(|| err("the top level must be a JSON object".into()))?;
+    if let Some(key) = obj.keys().find(|k| !allowed.contains(&k.as_str())) {
+        return Err(err(format!("unknown key \"{key}\" ({expected})")));
+    }
+    Ok(root)
 }
 
 /// The schema version of a parsed coefficient file: 1 without a `version` key, else its

@@ -216,11 +216,6 @@ impl FittedModel {
             path: origin.to_string(),
             message,
         };
-        let root: Value =
-            serde_json::from_str(text).map_err(|e| err(format!("not valid JSON: {e}")))?;
-        let obj = root
-            .as_object()
-            .ok_or_else(|| err("the top level must be a JSON object".into()))?;
         const KEYS: [&str; 7] = [
             "version",
             "system",
@@ -230,14 +225,15 @@ impl FittedModel {
             "curves",
             "fit",
         ];
-        for key in obj.keys() {
-            if !KEYS.contains(&key.as_str()) {
-                return Err(err(format!(
-                    "unknown key \"{key}\" (version 2 expects {})",
-                    KEYS.join(", ")
-                )));
-            }
-        }
+        let root = crate::coefficients::polynomial::parse_object(
+            text,
+            origin,
+            &KEYS,
+            &format!("version 2 expects {}", KEYS.join(", ")),
+        )?;
+        let obj = root
+            .as_object()
+            .ok_or_else(|| err("the top level must be a JSON object".into()))?;
         match obj.get("version").and_then(Value::as_u64) {
             Some(2) => {}
             _ => {
