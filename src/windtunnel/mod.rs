@@ -13,6 +13,7 @@
 //! The maths and every choice that is ours: `derivations/windtunnel-fits.md`.
 
 pub mod angles;
+pub mod checks;
 pub mod fit;
 pub mod model;
 pub mod plot;
