@@ -6,12 +6,13 @@
 use super::Check;
 
 /// Every check's group, in order.
-pub fn groups() -> [&'static [Check]; 4] {
+pub fn groups() -> [&'static [Check]; 5] {
     [
         super::frames::CHECKS,
         crate::formulation::costa3d::checks::CHECKS,
         crate::formulation::costa3d::motion_checks::CHECKS,
         crate::flutter::checks::CHECKS,
+        crate::bridge::checks::CHECKS,
     ]
 }
 

@@ -302,3 +302,274 @@ pub fn nodal_to_global(frame: &Frame, local: &SMatrix<f64, 6, 6>) -> SMatrix<f64
 pub fn identity_frame() -> Frame {
     Matrix3::identity()
 }
+
+// ---------------------------------------------------------------------------
+// The matrices AS PRINTED in the thesis, for the audit (`bridge::checks`).
+// Indices in the comments are the thesis' 1-based (row, column) within a 6 × 6 block.
+// ---------------------------------------------------------------------------
+
+/// A 6 × 6 block of an element matrix.
+pub type Matrix6 = SMatrix<f64, 6, 6>;
+
+/// The three printed blocks $`(X_{11}, X_{12}, X_{22})`$ of a partitioned element matrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PrintedBlocks {
+    /// $`X_{11}`$ (node 1 – node 1).
+    pub b11: Matrix6,
+    /// $`X_{12}`$ (node 1 – node 2), which the thesis also prints as $`X_{21}`$.
+    pub b12: Matrix6,
+    /// $`X_{22}`$ (node 2 – node 2).
+    pub b22: Matrix6,
+}
+
+impl PrintedBlocks {
+    /// The $`12\times12`$ matrix $`\begin{bmatrix} X_{11} & X_{12} \\ X_{21} & X_{22}\end{bmatrix}`$
+    /// with $`X_{21} = X_{12}`$ **as printed** (`transpose_21 = false`) or with the derived
+    /// $`X_{21} = X_{12}^\top`$ (`transpose_21 = true`).
+    pub fn assemble(&self, transpose_21: bool) -> Matrix12 {
+        let mut m = Matrix12::zeros();
+        m.fixed_view_mut::<6, 6>(0, 0).copy_from(&self.b11);
+        m.fixed_view_mut::<6, 6>(0, 6).copy_from(&self.b12);
+        let b21 = if transpose_21 {
+            self.b12.transpose()
+        } else {
+            self.b12
+        };
+        m.fixed_view_mut::<6, 6>(6, 0).copy_from(&b21);
+        m.fixed_view_mut::<6, 6>(6, 6).copy_from(&self.b22);
+        m
+    }
+}
+
+/// Set the thesis' 1-based entry `(r, c)` of a block.
+fn put(b: &mut Matrix6, r: usize, c: usize, v: f64) {
+    b[(r - 1, c - 1)] = v;
+}
+
+/// Fill the lower triangle of a printed "sym." block from its upper triangle.
+fn sym6(b: &mut Matrix6) {
+    for i in 0..6 {
+        for j in 0..i {
+            b[(i, j)] = b[(j, i)];
+        }
+    }
+}
+
+/// Eqs. (182)–(184) as printed: the blocks $`K_{Ls,11}`$, $`K_{Ls,12}`$ (printed
+/// $`= K_{Ls,21}`$) and $`K_{Ls,22}`$ of the elastic stiffness, e.g.
+/// ```math
+/// K_{Ls,12} = \begin{bmatrix}
+/// -\tfrac{EA}{L} & 0 & 0 & 0 & 0 & 0 \\
+/// 0 & -\tfrac{12EI_z}{L^3} & 0 & 0 & 0 & \tfrac{6EI_z}{L^2} \\
+/// 0 & 0 & -\tfrac{12EI_y}{L^3} & 0 & -\tfrac{6EI_y}{L^2} & 0 \\
+/// 0 & 0 & 0 & -\tfrac{GJ}{L} & 0 & 0 \\
+/// 0 & 0 & \tfrac{6EI_y}{L^2} & 0 & \tfrac{2EI_y}{L} & 0 \\
+/// 0 & -\tfrac{6EI_z}{L^2} & 0 & 0 & 0 & \tfrac{2EI_z}{L}
+/// \end{bmatrix}
+/// ```
+/// No validation: the audit feeds it admissible random sections.
+pub fn stiffness_printed_blocks(sec: &BeamSection, l: f64) -> PrintedBlocks {
+    let (ea, gj) = (sec.e * sec.area / l, sec.g * sec.j / l);
+    let (eiy, eiz) = (sec.e * sec.iy, sec.e * sec.iz);
+    let (l2, l3) = (l * l, l * l * l);
+    let mut b11 = Matrix6::zeros();
+    put(&mut b11, 1, 1, ea);
+    put(&mut b11, 2, 2, 12.0 * eiz / l3);
+    put(&mut b11, 2, 6, 6.0 * eiz / l2);
+    put(&mut b11, 3, 3, 12.0 * eiy / l3);
+    put(&mut b11, 3, 5, -6.0 * eiy / l2);
+    put(&mut b11, 4, 4, gj);
+    put(&mut b11, 5, 5, 4.0 * eiy / l);
+    put(&mut b11, 6, 6, 4.0 * eiz / l);
+    sym6(&mut b11);
+    let mut b12 = Matrix6::zeros();
+    put(&mut b12, 1, 1, -ea);
+    put(&mut b12, 2, 2, -12.0 * eiz / l3);
+    put(&mut b12, 2, 6, 6.0 * eiz / l2);
+    put(&mut b12, 3, 3, -12.0 * eiy / l3);
+    put(&mut b12, 3, 5, -6.0 * eiy / l2);
+    put(&mut b12, 4, 4, -gj);
+    put(&mut b12, 5, 3, 6.0 * eiy / l2);
+    put(&mut b12, 5, 5, 2.0 * eiy / l);
+    put(&mut b12, 6, 2, -6.0 * eiz / l2);
+    put(&mut b12, 6, 6, 2.0 * eiz / l);
+    let mut b22 = Matrix6::zeros();
+    put(&mut b22, 1, 1, ea);
+    put(&mut b22, 2, 2, 12.0 * eiz / l3);
+    put(&mut b22, 2, 6, -6.0 * eiz / l2);
+    put(&mut b22, 3, 3, 12.0 * eiy / l3);
+    put(&mut b22, 3, 5, 6.0 * eiy / l2);
+    put(&mut b22, 4, 4, gj);
+    put(&mut b22, 5, 5, 4.0 * eiy / l);
+    put(&mut b22, 6, 6, 4.0 * eiz / l);
+    sym6(&mut b22);
+    PrintedBlocks { b11, b12, b22 }
+}
+
+/// Eq. (181) with eqs. (182)–(184) as printed, including the printed block relation
+/// $`K_{Ls,21} = K_{Ls,12}`$ of eq. (183).
+pub fn stiffness_printed(sec: &BeamSection, l: f64) -> Matrix12 {
+    stiffness_printed_blocks(sec, l).assemble(false)
+}
+
+/// The expression printed below eq. (188): $`e_0^2 = i_y^2 + i_z^2 + e_y + e_z`$
+/// (two exponents missing; compare [`BeamSection::e0_squared`]).
+pub fn e0_squared_printed(sec: &BeamSection) -> f64 {
+    (sec.iy + sec.iz) / sec.area + sec.ey + sec.ez
+}
+
+/// Eqs. (186)–(188) as printed: the blocks of $`K_{Geom,Ls}`$ for the time-averaged axial
+/// force $`\bar N`$ (`nbar`, the thesis' sign) and bending moments $`\bar M_y`$, $`\bar M_z`$,
+/// with $`e_0^2`$ supplied (`e0sq`), e.g.
+/// ```math
+/// K_{Geom,Ls,12} = \begin{bmatrix}
+/// 0 & 0 & 0 & 0 & 0 & 0 \\
+/// 0 & -\tfrac{36\bar N}{30L} & 0 & \bar M_y & 0 & \tfrac{\bar N}{10} \\
+/// 0 & 0 & -\tfrac{36\bar N}{30L} & \bar M_z & -\tfrac{\bar N}{10} & 0 \\
+/// 0 & \bar M_y & \bar M_z & -\bar N e_0^2 & 0 & 0 \\
+/// 0 & 0 & \tfrac{\bar N}{10} & 0 & \tfrac{\bar N L}{30} & 0 \\
+/// 0 & -\tfrac{\bar N}{10} & 0 & 0 & 0 & -\tfrac{\bar N L}{30}
+/// \end{bmatrix}
+/// ```
+pub fn geometric_stiffness_printed_blocks(
+    l: f64,
+    nbar: f64,
+    my: f64,
+    mz: f64,
+    e0sq: f64,
+) -> PrintedBlocks {
+    let n = nbar;
+    let d = 36.0 * n / (30.0 * l);
+    let mut b11 = Matrix6::zeros();
+    put(&mut b11, 2, 2, d);
+    put(&mut b11, 2, 4, -my);
+    put(&mut b11, 2, 6, n / 10.0);
+    put(&mut b11, 3, 3, d);
+    put(&mut b11, 3, 4, -mz);
+    put(&mut b11, 3, 5, -n / 10.0);
+    put(&mut b11, 4, 4, n * e0sq);
+    put(&mut b11, 5, 5, 2.0 * n * l / 15.0);
+    put(&mut b11, 6, 6, 2.0 * n * l / 15.0);
+    sym6(&mut b11);
+    let mut b12 = Matrix6::zeros();
+    put(&mut b12, 2, 2, -d);
+    put(&mut b12, 2, 4, my);
+    put(&mut b12, 2, 6, n / 10.0);
+    put(&mut b12, 3, 3, -d);
+    put(&mut b12, 3, 4, mz);
+    put(&mut b12, 3, 5, -n / 10.0);
+    put(&mut b12, 4, 2, my);
+    put(&mut b12, 4, 3, mz);
+    put(&mut b12, 4, 4, -n * e0sq);
+    put(&mut b12, 5, 3, n / 10.0);
+    put(&mut b12, 5, 5, n * l / 30.0);
+    put(&mut b12, 6, 2, -n / 10.0);
+    put(&mut b12, 6, 6, -n * l / 30.0);
+    let mut b22 = Matrix6::zeros();
+    put(&mut b22, 2, 2, d);
+    put(&mut b22, 2, 4, -my);
+    put(&mut b22, 2, 6, -n / 10.0);
+    put(&mut b22, 3, 3, d);
+    put(&mut b22, 3, 4, -mz);
+    put(&mut b22, 3, 5, n / 10.0);
+    put(&mut b22, 4, 4, n * e0sq);
+    put(&mut b22, 5, 5, 2.0 * n * l / 15.0);
+    put(&mut b22, 6, 6, 2.0 * n * l / 15.0);
+    sym6(&mut b22);
+    PrintedBlocks { b11, b12, b22 }
+}
+
+/// Eq. (185) with eqs. (186)–(188) as printed, including $`K_{Geom,21} = K_{Geom,12}`$
+/// (eq. 187) and the printed $`e_0^2`$ below eq. (188).
+pub fn geometric_stiffness_printed(
+    sec: &BeamSection,
+    l: f64,
+    nbar: f64,
+    my: f64,
+    mz: f64,
+) -> Matrix12 {
+    geometric_stiffness_printed_blocks(l, nbar, my, mz, e0_squared_printed(sec)).assemble(false)
+}
+
+/// Eqs. (190)–(192) as printed: the blocks of $`M_{Ls}`$ with
+/// $`m_x = m_y = m_z = m`$ and $`m_\theta`$ = `torsional_mass_per_length`, e.g.
+/// ```math
+/// M_{Ls,12} = \frac{L}{420}\begin{bmatrix}
+/// 70m & 0 & 0 & 0 & 0 & 0 \\
+/// 0 & 54m & 0 & -63me_z & 0 & -13mL \\
+/// 0 & 0 & 54m & 63me_y & 13mL & 0 \\
+/// 0 & -63me_z & 63me_y & 70m_\theta & 14mLe_y & -14mLe_z \\
+/// 0 & 0 & -13mL & -14mLe_y & -3mL^2 & 0 \\
+/// 0 & 13mL & 0 & -14mLe_z & 0 & -3mL^2
+/// \end{bmatrix}
+/// ```
+pub fn mass_printed_blocks(sec: &BeamSection, l: f64) -> PrintedBlocks {
+    let m = sec.mass_per_length;
+    let mt = sec.torsional_mass_per_length;
+    let (ey, ez) = (sec.ey, sec.ez);
+    let c = l / 420.0;
+    let mut b11 = Matrix6::zeros();
+    put(&mut b11, 1, 1, 140.0 * m);
+    put(&mut b11, 2, 2, 156.0 * m);
+    put(&mut b11, 2, 4, -147.0 * m * ez);
+    put(&mut b11, 2, 6, 22.0 * m * l);
+    put(&mut b11, 3, 3, 156.0 * m);
+    put(&mut b11, 3, 4, 147.0 * m * ey);
+    put(&mut b11, 3, 5, -22.0 * m * l);
+    put(&mut b11, 4, 4, 140.0 * mt);
+    put(&mut b11, 4, 5, -21.0 * m * l * ey);
+    put(&mut b11, 4, 6, -21.0 * m * l * ez);
+    put(&mut b11, 5, 5, 4.0 * m * l * l);
+    put(&mut b11, 6, 6, 4.0 * m * l * l);
+    sym6(&mut b11);
+    let mut b12 = Matrix6::zeros();
+    put(&mut b12, 1, 1, 70.0 * m);
+    put(&mut b12, 2, 2, 54.0 * m);
+    put(&mut b12, 2, 4, -63.0 * m * ez);
+    put(&mut b12, 2, 6, -13.0 * m * l);
+    put(&mut b12, 3, 3, 54.0 * m);
+    put(&mut b12, 3, 4, 63.0 * m * ey);
+    put(&mut b12, 3, 5, 13.0 * m * l);
+    put(&mut b12, 4, 2, -63.0 * m * ez);
+    put(&mut b12, 4, 3, 63.0 * m * ey);
+    put(&mut b12, 4, 4, 70.0 * mt);
+    put(&mut b12, 4, 5, 14.0 * m * l * ey);
+    put(&mut b12, 4, 6, -14.0 * m * l * ez);
+    put(&mut b12, 5, 3, -13.0 * m * l);
+    put(&mut b12, 5, 4, -14.0 * m * l * ey);
+    put(&mut b12, 5, 5, -3.0 * m * l * l);
+    put(&mut b12, 6, 2, 13.0 * m * l);
+    put(&mut b12, 6, 4, -14.0 * m * l * ez);
+    put(&mut b12, 6, 6, -3.0 * m * l * l);
+    let mut b22 = Matrix6::zeros();
+    put(&mut b22, 1, 1, 140.0 * m);
+    put(&mut b22, 2, 2, 156.0 * m);
+    put(&mut b22, 2, 4, -147.0 * m * ez);
+    put(&mut b22, 2, 6, -22.0 * m * l);
+    put(&mut b22, 3, 3, 156.0 * m);
+    put(&mut b22, 3, 4, 147.0 * m * ey);
+    put(&mut b22, 3, 5, 22.0 * m * l);
+    put(&mut b22, 4, 4, 140.0 * mt);
+    put(&mut b22, 4, 5, 21.0 * m * l * ey);
+    put(&mut b22, 4, 6, 21.0 * m * l * ez);
+    put(&mut b22, 5, 5, 4.0 * m * l * l);
+    put(&mut b22, 6, 6, 4.0 * m * l * l);
+    sym6(&mut b22);
+    PrintedBlocks {
+        b11: b11 * c,
+        b12: b12 * c,
+        b22: b22 * c,
+    }
+}
+
+/// Eq. (189) with eqs. (190)–(192) as printed, including $`M_{Ls,21} = M_{Ls,12}`$ (eq. 191).
+pub fn mass_printed(sec: &BeamSection, l: f64) -> Matrix12 {
+    mass_printed_blocks(sec, l).assemble(false)
+}
+
+/// Eqs. (193)–(194) as printed: $`X_{Gs} = T_{GsLs}\,X_{Ls}`$, a one-sided product, with
+/// $`T_{GsLs} = T^\top`$ the map from local to global DOFs
+/// ($`u_{Gs} = T^\top u_{Ls}`$, see [`transformation`]).
+pub fn to_global_printed(frame: &Frame, local: &Matrix12) -> Matrix12 {
+    transformation(frame).transpose() * local
+}

@@ -6,6 +6,7 @@
 
 pub mod assembly;
 pub mod calibrate;
+pub mod checks;
 pub mod cli;
 pub mod damping;
 pub mod element;
