@@ -42,7 +42,13 @@ proptest! {
 fn the_audit_passes_at_its_default_sample_set() {
     let set = audit::SampleSet::new(audit::sample::DEFAULT_SEED, 64).unwrap();
     for r in audit::run_all(&set.samples) {
-        assert_eq!(r.status, Status::Exact, "{}: {:?}", r.check.id, r.errors);
+        // exact, or the declared erratum reproduced with an exact correction
+        let expected = if r.check.erratum.is_some() {
+            Status::Erratum
+        } else {
+            Status::Exact
+        };
+        assert_eq!(r.status, expected, "{}: {:?}", r.check.id, r.errors);
         assert!(r.points > 0);
     }
 }
