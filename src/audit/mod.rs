@@ -30,11 +30,37 @@ pub use sample::{Sample, SampleSet};
 
 use crate::error::Result;
 
+/// What kind of discrepancy an [`Erratum`] documents.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErratumKind {
+    /// The printed form is wrong (a typo, a lost term, a wrong sign).
+    Erratum,
+    /// The printed form is right under one reading of an ambiguous definition and wrong
+    /// under the literal one; the register keeps the equation `exact` and lists the reading.
+    Clarification,
+    /// A claim the source makes in words (an equivalence, an approximation being exact)
+    /// that the audit refutes.
+    RefutedClaim,
+}
+
+impl ErratumKind {
+    /// Display name.
+    pub fn label(&self) -> &'static str {
+        match self {
+            ErratumKind::Erratum => "erratum",
+            ErratumKind::Clarification => "clarification",
+            ErratumKind::RefutedClaim => "refuted claim",
+        }
+    }
+}
+
 /// A documented discrepancy between a printed equation and its correct form.
 #[derive(Debug)]
 pub struct Erratum {
     /// Stable id, e.g. `costa2023-eq101-a`.
     pub id: &'static str,
+    /// Erratum, clarification or refuted claim.
+    pub kind: ErratumKind,
     /// Source key (`costa2023`, `xuzhu`, `consultancy`).
     pub source: &'static str,
     /// Equation number as printed.
@@ -152,6 +178,17 @@ pub struct CheckResult {
     pub errors: Vec<String>,
     /// The verdict.
     pub status: Status,
+}
+
+impl CheckResult {
+    /// The status as reported: `exact`, `failed`, or for a reproduced erratum its kind
+    /// (`erratum`, `clarification`, `refuted claim`).
+    pub fn label(&self) -> &'static str {
+        match (self.status, self.check.erratum) {
+            (Status::Erratum, Some(e)) => e.kind.label(),
+            (st, _) => st.label(),
+        }
+    }
 }
 
 /// Run one check over samples.

@@ -12,6 +12,24 @@ fn corrected(r: &CheckResult) -> String {
     r.max_corrected.map(fmt_err).unwrap_or_else(|| "—".into())
 }
 
+/// `N exact, N erratum, [N clarification, N refuted claim,] N failed`: the count of each
+/// reported status (the kinds of reproduced errata apart).
+pub fn summary(results: &[CheckResult]) -> String {
+    let count = |label: &str| results.iter().filter(|r| r.label() == label).count();
+    let mut parts = vec![
+        format!("{} exact", count("exact")),
+        format!("{} erratum", count("erratum")),
+    ];
+    for kind in ["clarification", "refuted claim"] {
+        let n = count(kind);
+        if n > 0 {
+            parts.push(format!("{n} {kind}"));
+        }
+    }
+    parts.push(format!("{} failed", count("failed")));
+    parts.join(", ")
+}
+
 /// A fixed-width text table.
 pub fn text(results: &[CheckResult], seed: u64) -> String {
     let mut out = String::new();
@@ -37,7 +55,7 @@ pub fn text(results: &[CheckResult], seed: u64) -> String {
             fmt_err(r.max_printed),
             corrected(r),
             r.points,
-            r.status.label(),
+            r.label(),
             r.check.compares
         ));
         for e in r.errors.iter().take(3) {
@@ -49,18 +67,7 @@ pub fn text(results: &[CheckResult], seed: u64) -> String {
             }
         }
     }
-    let failed = results
-        .iter()
-        .filter(|r| r.status == Status::Failed)
-        .count();
-    let errata = results
-        .iter()
-        .filter(|r| r.status == Status::Erratum)
-        .count();
-    out.push_str(&format!(
-        "\n{} exact, {errata} erratum, {failed} failed\n",
-        results.len() - failed - errata
-    ));
+    out.push_str(&format!("\n{}\n", summary(results)));
     out
 }
 
@@ -112,18 +119,10 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
          U ∈ [1, 80] m/s. Errors below 1e-14 print as `< 1e-14`. How errors are measured and why the \
          tolerances are what they are: [the audit method](../audit-method.md).\n\n"
     ));
-    let failed = results
-        .iter()
-        .filter(|r| r.status == Status::Failed)
-        .count();
-    let errata = results
-        .iter()
-        .filter(|r| r.status == Status::Erratum)
-        .count();
     out.push_str(&format!(
-        "**{} checks: {} exact, {errata} erratum, {failed} failed.**\n\n",
+        "**{} checks: {}.**\n\n",
         results.len(),
-        results.len() - failed - errata
+        summary(results)
     ));
     let header = "| check | equations | compares | measure | tolerance | max error | corrected | points | status |\n|---|---|---|---|---|---|---|---|---|\n";
     // `link`: whether the id links to its section (not inside included blocks, whose
@@ -143,7 +142,7 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
             fmt_err(r.max_printed),
             corrected(r),
             r.points,
-            r.status.label()
+            r.label()
         )
     };
     out.push_str(header);
