@@ -101,6 +101,24 @@ pub fn json(results: &[CheckResult], seed: u64) -> serde_json::Value {
     })
 }
 
+/// The rustdoc page of a code path relative to the crate's doc root: `a::b::f` →
+/// `a/b/fn.f.html`; a method `a::Type::m` → `a/struct.Type.html#method.m` (the book build
+/// checks every such link, so an enum method would fail loudly, not silently).
+pub fn rustdoc_path(p: &str) -> String {
+    let segs: Vec<&str> = p.split("::").collect();
+    let (last, init) = segs.split_last().map_or((p, &[][..]), |(l, i)| (*l, i));
+    match init.split_last() {
+        Some((ty, module)) if ty.starts_with(|c: char| c.is_ascii_uppercase()) => {
+            let dir: String = module.iter().map(|m| format!("{m}/")).collect();
+            format!("{dir}struct.{ty}.html#method.{last}")
+        }
+        _ => {
+            let dir: String = init.iter().map(|m| format!("{m}/")).collect();
+            format!("{dir}fn.{last}.html")
+        }
+    }
+}
+
 /// The book anchor of a check id (mdBook anchors allow letters, digits, `_` and `-`).
 pub fn anchor(id: &str) -> String {
     id.replace('.', "-")
@@ -163,15 +181,7 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
             .check
             .code
             .iter()
-            .map(|p| {
-                let (module, f) = p.rsplit_once("::").unwrap_or(("", p));
-                let dir = if module.is_empty() {
-                    String::new()
-                } else {
-                    format!("{}/", module.replace("::", "/"))
-                };
-                format!("[`{p}`](../api/skewwind/{dir}fn.{f}.html)")
-            })
+            .map(|p| format!("[`{p}`](../api/skewwind/{})", rustdoc_path(p)))
             .collect();
         out.push_str(&format!("\nCode: {}.\n", code.join(", ")));
         if let Some(e) = r.check.erratum {
@@ -179,4 +189,19 @@ pub fn markdown(results: &[CheckResult], seed: u64) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rustdoc_path;
+
+    #[test]
+    fn rustdoc_paths_of_functions_and_methods() {
+        assert_eq!(rustdoc_path("frames::t_ls_gw"), "frames/fn.t_ls_gw.html");
+        assert_eq!(
+            rustdoc_path("bridge::damping::Rayleigh::from_periods"),
+            "bridge/damping/struct.Rayleigh.html#method.from_periods"
+        );
+        assert_eq!(rustdoc_path("top"), "fn.top.html");
+    }
 }
