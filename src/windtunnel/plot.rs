@@ -27,17 +27,15 @@ fn perr<E: std::fmt::Display>(path: &str) -> impl Fn(E) -> Error + '_ {
 
 /// One curve: polyline segments (split where the model is undefined or off the chart).
 fn segments(xs: &[f64], f: impl Fn(f64) -> Option<f64>, lo: f64, hi: f64) -> Vec<Vec<(f64, f64)>> {
-    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut current: Vec<(f64, f64)> = Vec::new();
     for &x in xs {
         match f(x) {
-            Some(y) if y.is_finite() && y >= lo && y <= hi => out.last_mut().unwrap().push((x, y)),
-            _ => {
-                if !out.last().unwrap().is_empty() {
-                    out.push(Vec::new());
-                }
-            }
+            Some(y) if y.is_finite() && y >= lo && y <= hi => current.push((x, y)),
+            _ => out.push(std::mem::take(&mut current)),
         }
     }
+    out.push(current);
     out.retain(|s| s.len() > 1);
     out
 }
@@ -103,7 +101,9 @@ fn draw(model: &FittedModel, title: &str, data: &Dataset, view: &View, path: &st
             .flat_map(|(_, o)| view.xs.iter().filter_map(move |&x| f(x, *o)))
             .collect();
         let (lo, hi) = y_range(&values, &all);
-        let (x0, x1) = (view.xs[0], *view.xs.last().unwrap());
+        let (Some(&x0), Some(&x1)) = (view.xs.first(), view.xs.last()) else {
+            continue;
+        };
         let mut chart = ChartBuilder::on(panel)
             .caption(COMPONENTS[k], ("sans-serif", 18))
             .margin(8)
