@@ -12,19 +12,11 @@ use skewwind::formulation::costa3d::motion::*;
 use skewwind::formulation::{Section, Setting};
 use skewwind::frames::MeanWind;
 use skewwind::scalar::jacobian;
-use std::f64::consts::PI;
+
+mod common;
+use common::sample_strategy;
 
 const TOL: f64 = 1e-10;
-
-fn sample_strategy() -> impl Strategy<Value = Sample> {
-    (
-        -PI + 1e-9..=PI,
-        (-80.0f64..=80.0).prop_map(f64::to_radians),
-        1.0f64..=80.0,
-        any::<u64>(),
-    )
-        .prop_map(|(b, t, u, seed)| Sample::trig(b, t, u, seed).expect("in domain"))
-}
 
 fn idx(name: &str) -> usize {
     NAMES.iter().position(|n| *n == name).unwrap()

@@ -6,23 +6,15 @@ use skewwind::audit::{registry, rel_err, Sample};
 use skewwind::formulation::costa3d::motion::*;
 use skewwind::formulation::costa3d::{a_b_gw_jacobian, buffeting_force_gw};
 use skewwind::scalar::jacobian;
-use std::f64::consts::PI;
+
+mod common;
+use common::sample_strategy;
 
 const TOL: f64 = 1e-10;
 
 fn run(id: &str, s: &Sample) -> f64 {
     let c = registry::by_id(id).expect("registered");
     (c.run)(s).expect("evaluates").map_or(0.0, |m| m.printed)
-}
-
-fn sample_strategy() -> impl Strategy<Value = Sample> {
-    (
-        -PI + 1e-9..=PI,
-        (-80.0f64..=80.0).prop_map(f64::to_radians),
-        1.0f64..=80.0,
-        any::<u64>(),
-    )
-        .prop_map(|(b, t, u, seed)| Sample::trig(b, t, u, seed).expect("in domain"))
 }
 
 proptest! {

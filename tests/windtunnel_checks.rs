@@ -3,7 +3,6 @@
 
 use skewwind::audit::{self, registry, SampleSet, Status};
 use skewwind::windtunnel::{angles, checks, model};
-use std::f64::consts::FRAC_PI_2;
 
 #[test]
 fn every_windtunnel_check_reaches_its_status() {
@@ -73,15 +72,7 @@ fn the_free_fit_violates_table20() {
     // The unconstrained fit is a "mutation" of the constrained one: the Table 20 check
     // must see its constraint residuals.
     let free = model::builtin("bjornafjord-free").unwrap().unwrap();
-    let mut scale = [0.0; 6];
-    for (k, sc) in scale.iter_mut().enumerate() {
-        *sc = free
-            .terms(k)
-            .iter()
-            .map(|t| t.c.abs() * FRAC_PI_2.powi((t.i + t.j) as i32))
-            .sum::<f64>()
-            .max(f64::MIN_POSITIVE);
-    }
+    let scale = checks::constraint_scale(&free);
     let tol = registry::by_id("windtunnel.table20_constraints")
         .unwrap()
         .tolerance;

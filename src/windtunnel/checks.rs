@@ -254,12 +254,9 @@ struct Constrained {
     scale: [f64; 6],
 }
 
-fn constrained() -> Result<&'static Constrained> {
-    static CELL: OnceLock<Constrained> = OnceLock::new();
-    if let Some(c) = CELL.get() {
-        return Ok(c);
-    }
-    let fitted = super::model::builtin("bjornafjord-constrained").expect("shipped fit")?;
+/// The scale of each component's Table 20 residuals: $`\sum_{ij} |c_{ij}| (\pi/2)^{i+j}`$,
+/// the largest value a term can reach on the fitting domain.
+pub fn constraint_scale(fitted: &super::model::FittedModel) -> [f64; 6] {
     let mut scale = [0.0; 6];
     for (k, sc) in scale.iter_mut().enumerate() {
         *sc = fitted
@@ -269,6 +266,18 @@ fn constrained() -> Result<&'static Constrained> {
             .sum::<f64>()
             .max(f64::MIN_POSITIVE);
     }
+    scale
+}
+
+fn constrained() -> Result<&'static Constrained> {
+    static CELL: OnceLock<Constrained> = OnceLock::new();
+    if let Some(c) = CELL.get() {
+        return Ok(c);
+    }
+    let fitted = super::model::builtin("bjornafjord-constrained").ok_or_else(|| {
+        crate::Error::Invalid("the shipped fit bjornafjord-constrained is missing".into())
+    })??;
+    let scale = constraint_scale(&fitted);
     Ok(CELL.get_or_init(|| Constrained {
         model: Arc::new(fitted),
         scale,
