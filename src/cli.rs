@@ -36,8 +36,11 @@ pub enum Format {
 /// Output format of `skewwind matrices`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum MatricesFormat {
-    /// One JSON object.
+    /// One JSON object for one point; a JSON array of them for a grid.
     Json,
+    /// A header and one row per point (numbers bit-identical to the JSON's; notes and
+    /// labels are in the JSON only).
+    Csv,
 }
 
 const MODELS_HELP: &str =
@@ -80,16 +83,30 @@ pub enum Command {
         timings: bool,
     },
     /// Print the coefficients, buffeting and motion-dependent matrices and flutter
-    /// derivatives of a formulation at one mean wind, as JSON.
+    /// derivatives of a formulation at one mean wind or a grid of them, as JSON or CSV.
+    ///
+    /// Units: coefficients in the element's body axes Ls, angles in radians (derivatives
+    /// per rad); forces normalised by B (C_x, C_y, C_z), moments by B² (C_rx, C_ry, C_rz),
+    /// except where a formulation normalises drag by H (`skewwind formulations` says
+    /// which). Matrices are dimensional, per unit girder length, in Gw (rows Xu … rZw);
+    /// each array key K has sibling keys K_labels (rows, columns and their systems) and
+    /// K_units (SI units per entry). Flutter derivatives are k-free: k*X for X1,2,5 and
+    /// k²*X for X3,4,6 (the quasi-static values at k = 1), in --convention.
     #[command(allow_negative_numbers = true)]
     Matrices {
-        /// Local mean yaw β (deg); wrapped into ]−180°, 180°].
-        #[arg(long)]
-        beta: f64,
-        /// Local mean inclination θ (deg), in ]−90°, 90°[.
-        #[arg(long)]
-        theta: f64,
-        /// Mean wind speed U (m/s).
+        /// Local mean yaw β (deg), wrapped into ]−180°, 180°]: a value, a list `0,30,60`
+        /// or a half-open range `A:B:S` = {A + kS < B} (e.g. `-90:91:15`).
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "grid")]
+        beta: Option<String>,
+        /// Local mean inclination θ (deg) in ]−90°, 90°[: a value, a list or a half-open
+        /// range `A:B:S`, as --beta. A grid of --beta and --theta runs β outer, θ inner.
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "grid")]
+        theta: Option<String>,
+        /// A grid file instead of --beta/--theta: CSV with the header beta_deg,theta_deg
+        /// and optionally U (other columns ignored).
+        #[arg(long, conflicts_with_all = ["beta", "theta"])]
+        grid: Option<String>,
+        /// Mean wind speed U (m/s) (a grid file's U column overrides it).
         #[arg(long)]
         u: f64,
         #[arg(long, help = MODELS_HELP)]
@@ -100,12 +117,19 @@ pub enum Command {
         /// Air density ρ (kg/m³).
         #[arg(long, default_value_t = DEFAULT_RHO)]
         rho: f64,
-        /// Section width B (m).
+        /// Section width B (m): the reference length of every coefficient (B for forces,
+        /// B² for moments), except drag where a formulation normalises it by H.
         #[arg(long, default_value_t = DEFAULT_B)]
         b: f64,
         /// Section height H (m) (normalises drag in the formulations that use it).
         #[arg(long, default_value_t = DEFAULT_H)]
         h: f64,
+        /// Sign convention of the flutter derivatives: thesis (the Ls components), scanlan
+        /// (D = f_y, L = f_z, M = -m_rx, α = -Δ_rx, tied to the girder axes), scanlan-wind
+        /// (as scanlan, but beyond |β| = 90° the axes turn 180° about z so drag stays along
+        /// the wind: P5, P6, H2, H3, H5, H6, A1, A4 change sign there).
+        #[arg(long, value_enum, default_value_t = Convention::Thesis)]
+        convention: Convention,
         /// Output format.
         #[arg(long, value_enum, default_value_t = MatricesFormat::Json)]
         format: MatricesFormat,
@@ -385,23 +409,37 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
         Command::Matrices {
             beta,
             theta,
+            grid,
             u,
             coefficients,
             formulation,
             rho,
             b,
             h,
-            format: MatricesFormat::Json,
+            convention,
+            format,
             strict,
-        } => matrices_cmd(
-            beta,
-            theta,
-            u,
-            &coefficients,
-            &formulation,
-            (rho, b, h),
-            strict,
-        ),
+        } => {
+            let base = crate::record::Point {
+                beta_deg: 0.0,
+                theta_deg: 0.0,
+                u,
+                rho,
+                b,
+                h,
+                convention,
+            };
+            let spec = match (grid, beta, theta) {
+                (Some(path), _, _) => GridSpec::File(path),
+                (None, Some(b), Some(t)) => GridSpec::Ranges(b, t),
+                _ => {
+                    return Err(crate::Error::Invalid(
+                        "matrices needs --beta and --theta, or --grid FILE".into(),
+                    ))
+                }
+            };
+            matrices_cmd(&spec, &base, &coefficients, &formulation, format, strict)
+        }
         Command::Formulations => Ok(Outcome::ok(formulations_cmd())),
         Command::BookPages { out } => book_pages_cmd(&out),
         Command::Fit {
@@ -796,47 +834,88 @@ fn audit_cmd(seed: u64, points: usize, format: Format, timings: bool) -> crate::
     })
 }
 
+/// Where `matrices` takes its points from.
+enum GridSpec {
+    /// A grid file.
+    File(String),
+    /// `--beta` and `--theta` specs (values, lists or ranges).
+    Ranges(String, String),
+}
+
 fn matrices_cmd(
-    beta: f64,
-    theta: f64,
-    u: f64,
-    spec: &str,
+    spec: &GridSpec,
+    base: &crate::record::Point,
+    model_spec: &str,
     formulation_id: &str,
-    (rho, b, h): (f64, f64, f64),
+    format: MatricesFormat,
     strict: bool,
 ) -> crate::Result<Outcome> {
     let f = formulation::by_id(formulation_id)?;
-    let wind = MeanWind::from_degrees(beta, theta, u)?;
-    let section = Section::new(rho, b, h)?;
-    let model = coefficients::load(spec)?;
-    let st = Setting {
-        wind,
-        section,
-        model: model.as_ref(),
+    let model = coefficients::load(model_spec)?;
+    let (points, single) = match spec {
+        GridSpec::File(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| crate::Error::Invalid(format!("grid file {path}: {e}")))?;
+            (crate::record::read_grid(&text, path, base)?, false)
+        }
+        GridSpec::Ranges(b, t) => {
+            let betas = crate::wind::parse_values(b, "--beta")?;
+            let thetas = crate::wind::parse_values(t, "--theta")?;
+            let single = betas.len() == 1
+                && thetas.len() == 1
+                && !b.contains([':', ','])
+                && !t.contains([':', ',']);
+            let pts = betas
+                .iter()
+                .flat_map(|&beta_deg| {
+                    thetas.iter().map(move |&theta_deg| crate::record::Point {
+                        beta_deg,
+                        theta_deg,
+                        ..*base
+                    })
+                })
+                .collect();
+            (pts, single)
+        }
     };
-    // An evaluation outside the formulation's domain names the point.
-    let at_point = |e: crate::Error| match e {
-        crate::Error::OutsideDomain {
-            formulation,
-            message,
-        } => crate::Error::OutsideDomain {
-            formulation,
-            message: format!("at beta = {beta} deg, theta = {theta} deg: {message}"),
-        },
-        e => e,
-    };
+    let mut records = Vec::with_capacity(points.len());
+    for (i, (p, r)) in points
+        .iter()
+        .zip(crate::record::grid(f, model.as_ref(), &points))
+        .enumerate()
+    {
+        let rec = r.map_err(|e| {
+            if single {
+                e
+            } else {
+                crate::Error::Invalid(format!(
+                    "point {i} (beta = {} deg, theta = {} deg, U = {} m/s): {e}",
+                    p.beta_deg, p.theta_deg, p.u
+                ))
+            }
+        })?;
+        records.push(rec);
+    }
     let cover = coefficients::Coverage::new(
         model.as_ref(),
-        [(
-            (crate::frames::wrap_beta_deg(beta), theta),
-            f.in_data_domain(&st).map_err(at_point)?,
-        )],
+        records
+            .iter()
+            .map(|r| ((r.beta_deg, r.theta_deg), r.in_data_domain)),
     );
     cover.check_strict(strict)?;
-    let rec = crate::record::matrices(f, &st, beta, theta).map_err(at_point)?;
-    let v = serde_json::to_value(&rec)
-        .map_err(|e| crate::Error::Invalid(format!("matrices record: {e}")))?;
-    Ok(Outcome::ok(format!("{v:#}\n")).warn(cover.warning("points")))
+    let text = match format {
+        MatricesFormat::Csv => crate::record::to_csv(&records)?,
+        MatricesFormat::Json => {
+            let v = if single {
+                serde_json::to_value(&records[0])
+            } else {
+                serde_json::to_value(&records)
+            }
+            .map_err(|e| crate::Error::Invalid(format!("matrices record: {e}")))?;
+            format!("{v:#}\n")
+        }
+    };
+    Ok(Outcome::ok(text).warn(cover.warning("points")))
 }
 
 fn formulations_cmd() -> String {

@@ -178,10 +178,10 @@ fn scanlan_convention_reduces_to_the_classic_forms_at_normal_wind() {
         };
         let d = derivatives_jacobian(&COSTA3D, &st)
             .unwrap()
-            .in_convention(Convention::Scanlan);
+            .in_convention(Convention::Scanlan, 0.0);
         let cf = derivatives_closed_form(&st)
             .unwrap()
-            .in_convention(Convention::Scanlan);
+            .in_convention(Convention::Scanlan, 0.0);
         for (name, want) in classic_from_model(m.as_ref()) {
             let got = d.get(name).unwrap();
             assert!(
@@ -213,11 +213,11 @@ fn the_sign_map() {
     assert_eq!(flipped, ["P2", "P3", "H2", "H3", "A1", "A4", "A5", "A6"]);
     let d = FlutterDerivatives(std::array::from_fn(|i| i as f64 + 1.0));
     assert_eq!(
-        d.in_convention(Convention::Scanlan)
-            .in_convention(Convention::Scanlan),
+        d.in_convention(Convention::Scanlan, 0.0)
+            .in_convention(Convention::Scanlan, 0.0),
         d
     );
-    assert_eq!(d.in_convention(Convention::Thesis), d);
+    assert_eq!(d.in_convention(Convention::Thesis, 0.0), d);
 }
 
 #[test]

@@ -102,8 +102,10 @@ pub fn rows(
         }
         out.rows.push(Row {
             beta_deg,
-            jacobian: derivatives_jacobian(f, &st)?.in_convention(conv),
-            closed_form: printed.printed().map(|d| d.in_convention(conv)),
+            jacobian: derivatives_jacobian(f, &st)?.in_convention(conv, st.wind.beta()),
+            closed_form: printed
+                .printed()
+                .map(|d| d.in_convention(conv, st.wind.beta())),
             flags: f
                 .flags(&st)?
                 .into_iter()

@@ -437,7 +437,7 @@ pub fn wind_axes_derivatives(
         s.section,
         s.wind.u(),
     )
-    .in_convention(Convention::Scanlan)
+    .in_convention(Convention::Scanlan, 0.0)
 }
 
 /// The normal-wind formulation.

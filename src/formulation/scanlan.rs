@@ -31,6 +31,23 @@
 //! rotation $`\alpha = -\Delta_{rx}`$ (windward edge up at β = 0). So a derivative changes sign
 //! once for a moment row and once for a rotation column: $`P_2^*, P_3^*, H_2^*, H_3^*`$ and
 //! $`A_1^*, A_4^*, A_5^*, A_6^*`$ flip, the rest do not ([`Convention::sign`]).
+//!
+//! [`Convention::ScanlanWind`] is the Scanlan map in axes that follow the side the wind comes
+//! from. The Ls axes are the girder's: for $`\cos\beta < 0`$ the mean wind blows towards
+//! $`-y`$, so the Scanlan drag, lateral motion and rotation are measured against it. The
+//! wind-relative axes are Ls turned by 180° about $`z`$ (the wind-relative frame
+//! $`x' = -x`$, $`y' = -y`$, $`z' = z`$), so beyond $`|\beta| = 90°`$ each $`y`$ and each $`r_x`$ index
+//! changes sign once more: $`D' = -D`$, $`L' = L`$, $`M' = -M`$, $`p' = -p`$, $`h' = h`$,
+//! $`\alpha' = -\alpha`$. A derivative whose row and column are one of $`\{y, r_x\}`$ and one
+//! $`z`$ flips: $`P_5^*, P_6^*, H_2^*, H_3^*, H_5^*, H_6^*, A_1^*, A_4^*`$. At
+//! $`|\beta| \le 90°`$ it equals [`Convention::Scanlan`] (at exactly 90° the girder axes are kept).
+//!
+//! | convention | $`D`$ | $`L`$ | $`M`$ | $`p`$ | $`h`$ | $`\alpha`$ |
+//! |---|---|---|---|---|---|---|
+//! | `thesis` | $`f_y`$ | $`f_z`$ | $`m_{rx}`$ | $`\Delta_y`$ | $`\Delta_z`$ | $`\Delta_{rx}`$ |
+//! | `scanlan` | $`f_y`$ | $`f_z`$ | $`-m_{rx}`$ | $`\Delta_y`$ | $`\Delta_z`$ | $`-\Delta_{rx}`$ |
+//! | `scanlan-wind`, $`\cos\beta \ge 0`$ | $`f_y`$ | $`f_z`$ | $`-m_{rx}`$ | $`\Delta_y`$ | $`\Delta_z`$ | $`-\Delta_{rx}`$ |
+//! | `scanlan-wind`, $`\cos\beta < 0`$ | $`-f_y`$ | $`f_z`$ | $`m_{rx}`$ | $`-\Delta_y`$ | $`\Delta_z`$ | $`\Delta_{rx}`$ |
 
 use super::Linearisation;
 use crate::error::{Error, Result};
@@ -124,9 +141,10 @@ impl FlutterDerivatives {
     pub fn get(&self, name: &str) -> Option<f64> {
         NAMES.iter().position(|n| *n == name).map(|i| self.0[i])
     }
-    /// In another sign convention (from the thesis').
-    pub fn in_convention(&self, conv: Convention) -> Self {
-        Self(std::array::from_fn(|i| conv.sign(i) * self.0[i]))
+    /// In another sign convention (from the thesis'), at mean-wind yaw `beta` (rad; only
+    /// [`Convention::ScanlanWind`] depends on it).
+    pub fn in_convention(&self, conv: Convention, beta: f64) -> Self {
+        Self(std::array::from_fn(|i| conv.sign_at(i, beta) * self.0[i]))
     }
     /// Euclidean norm of the 18 numbers.
     pub fn norm(&self) -> f64 {
@@ -140,17 +158,69 @@ pub enum Convention {
     /// The thesis' Ls components (eqs 107–117).
     #[default]
     Thesis,
-    /// Classic Scanlan: $`D = f_y`$, $`L = f_z`$, $`M = -m_{rx}`$, $`p = \Delta_y`$, $`h = \Delta_z`$, $`\alpha = -\Delta_{rx}`$.
+    /// Classic Scanlan in the girder's axes: $`D = f_y`$, $`L = f_z`$, $`M = -m_{rx}`$, $`p = \Delta_y`$, $`h = \Delta_z`$, $`\alpha = -\Delta_{rx}`$.
     Scanlan,
+    /// Classic Scanlan in wind-relative axes: as `scanlan` for $`\cos\beta \ge 0`$; beyond
+    /// $`|\beta| = 90°`$ the axes turn 180° about $`z`$ so drag is along the wind.
+    ScanlanWind,
+}
+
+impl std::str::FromStr for Convention {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Convention::ALL
+            .iter()
+            .copied()
+            .find(|c| c.label() == s)
+            .ok_or_else(|| {
+                Error::Invalid(format!(
+                    "unknown convention {s:?}: expected one of {}",
+                    Convention::ALL.map(|c| c.label()).join(", ")
+                ))
+            })
+    }
+}
+
+impl std::fmt::Display for Convention {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.label())
+    }
 }
 
 impl Convention {
-    /// The factor from the thesis' value to this convention's, for derivative `index`:
-    /// $`(-1)^{[\text{row} = r_x] + [\text{column} = r_x]}`$ for Scanlan.
+    /// Every convention, in `--help` order.
+    pub const ALL: [Convention; 3] = [
+        Convention::Thesis,
+        Convention::Scanlan,
+        Convention::ScanlanWind,
+    ];
+
+    /// The factor from the thesis' value to this convention's, for derivative `index` at
+    /// mean-wind yaw `beta` (rad): [`Convention::sign`], times
+    /// $`(-1)^{[\text{row} \ne z] + [\text{column} \ne z]}`$ for `scanlan-wind` where
+    /// $`\cos\beta < 0`$.
+    pub fn sign_at(&self, index: usize, beta: f64) -> f64 {
+        let base = self.sign(index);
+        if *self == Convention::ScanlanWind && beta.cos() < -1e-12 {
+            let sl = LAYOUT[index];
+            let flips = (sl.row != Z) as i32 + (sl.col != Z) as i32;
+            if flips % 2 == 0 {
+                base
+            } else {
+                -base
+            }
+        } else {
+            base
+        }
+    }
+
+    /// The factor from the thesis' value to this convention's, for derivative `index`, in
+    /// the girder's axes (for `scanlan-wind`: where $`\cos\beta \ge 0`$; see
+    /// [`Convention::sign_at`]): $`(-1)^{[\text{row} = r_x] + [\text{column} = r_x]}`$ for Scanlan.
     pub fn sign(&self, index: usize) -> f64 {
         match self {
             Convention::Thesis => 1.0,
-            Convention::Scanlan => {
+            Convention::Scanlan | Convention::ScanlanWind => {
                 let sl = LAYOUT[index];
                 let flips = (sl.row == RX) as i32 + (sl.col == RX) as i32;
                 if flips % 2 == 0 {
@@ -166,6 +236,7 @@ impl Convention {
         match self {
             Convention::Thesis => "thesis",
             Convention::Scanlan => "scanlan",
+            Convention::ScanlanWind => "scanlan-wind",
         }
     }
 }

@@ -222,17 +222,45 @@ pub fn t_gs_gw(beta_g: f64, theta_g: f64) -> Matrix3<f64> {
 }
 
 /// Parse directions (deg): one value `280`, a list `280,340`, or the half-open range
-/// `A:B:S` = $`\{A + kS : A + kS < B\}`$ (`0:360:10` gives 36 directions). Every direction
-/// must lie in [0°, 360°); S > 0, A < B ≤ 360.
+/// `A:B:S` = $`\{A + kS : A + kS < B\}`$ (`0:360:10` gives 36 directions;
+/// [`parse_values`]). Every direction must lie in [0°, 360°); S > 0, A < B ≤ 360.
 pub fn parse_directions(spec: &str) -> Result<Vec<f64>> {
     let bad = |why: &str| Error::Invalid(format!("directions \"{spec}\": {why}"));
+    if let Some((_, b)) = range_bounds(spec) {
+        if b > 360.0 {
+            return Err(bad("the end B must be <= 360 (directions lie in [0, 360))"));
+        }
+    }
+    let out = parse_values(spec, "directions")?;
+    for &d in &out {
+        if !(0.0..360.0).contains(&d) {
+            return Err(bad(&format!("{d}° is outside [0°, 360°)")));
+        }
+    }
+    Ok(out)
+}
+
+fn range_bounds(spec: &str) -> Option<(f64, f64)> {
+    let parts: Vec<&str> = spec.trim().split(':').collect();
+    if parts.len() != 3 {
+        return None;
+    }
+    Some((parts[0].trim().parse().ok()?, parts[1].trim().parse().ok()?))
+}
+
+/// Parse a list of values, the rule of every range option (`--directions`, `matrices
+/// --beta/--theta`): one value `280`, a list `280,340`, or the half-open range `A:B:S` =
+/// $`\{A + kS : A + kS < B\}`$ (S > 0, A < B; at most 10⁶ values). `what` names the option
+/// in an error.
+pub fn parse_values(spec: &str, what: &str) -> Result<Vec<f64>> {
+    let bad = |why: &str| Error::Invalid(format!("{what} \"{spec}\": {why}"));
     let num = |s: &str| -> Result<f64> {
         let v: f64 = s
             .trim()
             .parse()
             .map_err(|_| bad(&format!("\"{s}\" is not a number")))?;
         if !v.is_finite() {
-            return Err(bad(&format!("{v} is not finite")));
+            return Err(bad(&format!("{v} is not a finite number")));
         }
         Ok(v)
     };
@@ -240,46 +268,36 @@ pub fn parse_directions(spec: &str) -> Result<Vec<f64>> {
     if spec_t.is_empty() {
         return Err(bad("empty"));
     }
-    let out = if spec_t.contains(':') {
-        let parts: Vec<&str> = spec_t.split(':').collect();
-        if parts.len() != 3 {
-            return Err(bad("a range is A:B:S (start, end excluded, step)"));
+    if !spec_t.contains(':') {
+        return spec_t.split(',').map(num).collect();
+    }
+    let parts: Vec<&str> = spec_t.split(':').collect();
+    if parts.len() != 3 {
+        return Err(bad("a range is A:B:S (start, end excluded, step)"));
+    }
+    let (a, b, s) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
+    if s <= 0.0 {
+        return Err(bad("the step S must be positive"));
+    }
+    if a >= b {
+        return Err(bad(
+            "the start A must be below the end B (the range is [A, B))",
+        ));
+    }
+    let mut v = Vec::new();
+    let mut k = 0u64;
+    loop {
+        let d = a + k as f64 * s;
+        if d >= b - 1e-9 * s {
+            break;
         }
-        let (a, b, s) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
-        if s <= 0.0 {
-            return Err(bad("the step S must be positive"));
-        }
-        if a >= b {
-            return Err(bad(
-                "the start A must be below the end B (the range is [A, B))",
-            ));
-        }
-        if b > 360.0 {
-            return Err(bad("the end B must be <= 360 (directions lie in [0, 360))"));
-        }
-        let mut v = Vec::new();
-        let mut k = 0u64;
-        loop {
-            let d = a + k as f64 * s;
-            if d >= b - 1e-9 * s {
-                break;
-            }
-            v.push(d);
-            k += 1;
-            if k > 1_000_000 {
-                return Err(bad("more than 10^6 directions"));
-            }
-        }
-        v
-    } else {
-        spec_t.split(',').map(num).collect::<Result<Vec<_>>>()?
-    };
-    for &d in &out {
-        if !(0.0..360.0).contains(&d) {
-            return Err(bad(&format!("{d}° is outside [0°, 360°)")));
+        v.push(d);
+        k += 1;
+        if k > 1_000_000 {
+            return Err(bad("more than 10^6 values"));
         }
     }
-    Ok(out)
+    Ok(v)
 }
 
 #[cfg(test)]

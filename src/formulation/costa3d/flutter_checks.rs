@@ -96,7 +96,8 @@ fn check_classic(s: &Sample) -> Result<Option<Measured>> {
         section: s.section,
         model: s.model.as_ref(),
     };
-    let e = from_linearisation(&COSTA3D.linearise(&st)?, &st).in_convention(Convention::Scanlan);
+    let e =
+        from_linearisation(&COSTA3D.linearise(&st)?, &st).in_convention(Convention::Scanlan, 0.0);
     let p = classic_normal_wind(&c_gw_jet(&st)?);
     Ok(Some(Measured::printed(rel_err(&p.0, &e.0))))
 }

@@ -455,7 +455,7 @@ fn check_flutter_eq39(s: &Sample) -> Result<Option<Measured>> {
             ..st
         };
         let l = scanlan::from_linearisation(&NORMAL.linearise(&st0)?, &st0)
-            .in_convention(Convention::Scanlan);
+            .in_convention(Convention::Scanlan, bn);
         let mut classic0 = classic_normal_wind(&gw_jet_theta(&st0)?);
         if bn != 0.0 {
             for i in ODD_UNDER_Y_MIRROR {
