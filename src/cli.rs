@@ -10,7 +10,7 @@ use crate::coefficients::{self, Approach};
 use crate::flutter::{self, Convention, TableFormat};
 use crate::formulation::{self, Section, Setting, DEFAULT_B, DEFAULT_H, DEFAULT_RHO};
 use crate::frames::MeanWind;
-use crate::windtunnel::model::{Constraints, FitKind};
+use crate::windtunnel::model::Constraints;
 use clap::{Parser, Subcommand, ValueEnum};
 
 /// skewwind — a theory auditor for skew-wind buffeting of long-span bridges.
@@ -888,10 +888,7 @@ fn matrices_cmd(
             if single {
                 e
             } else {
-                crate::Error::Invalid(format!(
-                    "point {i} (beta = {} deg, theta = {} deg, U = {} m/s): {e}",
-                    p.beta_deg, p.theta_deg, p.u
-                ))
+                crate::Error::Invalid(crate::record::at_point(i, p, &e))
             }
         })?;
         records.push(rec);
@@ -966,13 +963,7 @@ fn fit_cmd(
     out: Option<&str>,
     name: Option<String>,
 ) -> crate::Result<Outcome> {
-    let kind = FitKind::select(approach, constraints)?;
-    let degrees = kind.parse_degrees(degree)?;
-    let ds = dataset(data)?;
-    let mut report = crate::windtunnel::model::fit_dataset(&ds, kind, degrees)?;
-    if let Some(name) = name {
-        report.model = report.model.with_name(name);
-    }
+    let report = crate::windtunnel::model::fit(data, approach, constraints, degree, name)?;
     let mut output = report.summary();
     if let Some(path) = out {
         std::fs::write(path, report.model.to_file_text()).map_err(|source| crate::Error::Io {

@@ -372,6 +372,15 @@ pub fn point(f: &dyn DynFormulation, model: &dyn DynModel, p: &Point) -> Result<
     matrices_in(f, &st, p.beta_deg, p.theta_deg, p.convention).map_err(at_point)
 }
 
+/// The message of a batch's failing point `index` (`point 3 (beta = …): why`), as the
+/// CLI's `matrices` and the Python package's `matrices` both say it.
+pub fn at_point(index: impl std::fmt::Display, p: &Point, e: &Error) -> String {
+    format!(
+        "point {index} (beta = {} deg, theta = {} deg, U = {} m/s): {e}",
+        p.beta_deg, p.theta_deg, p.u
+    )
+}
+
 /// [`point`] at each of `points`, in order, in parallel: one result per point.
 pub fn grid(
     f: &dyn DynFormulation,

@@ -204,6 +204,31 @@ pub fn default_name(data: &Dataset, kind: FitKind) -> String {
     format!("{stem}-{suffix}")
 }
 
+/// The fit `skewwind fit` and the Python package's `fit` make: the data at `data` (a
+/// folder or a file, [`Dataset::load`]), else the shipped wind-tunnel tables
+/// ([`Dataset::embedded`]); the approach with its constraints ([`FitKind::select`]); the
+/// degrees as `--degree` spells them ([`FitKind::parse_degrees`], `None`: the defaults);
+/// the model renamed to `name` when given. Eqs (202)–(217).
+pub fn fit(
+    data: Option<&str>,
+    approach: Approach,
+    constraints: Option<Constraints>,
+    degree: Option<&str>,
+    name: Option<String>,
+) -> Result<FitReport> {
+    let kind = FitKind::select(approach, constraints)?;
+    let degrees = kind.parse_degrees(degree)?;
+    let ds = match data {
+        Some(path) => Dataset::load(path)?,
+        None => Dataset::embedded()?,
+    };
+    let mut report = fit_dataset(&ds, kind, degrees)?;
+    if let Some(name) = name {
+        report.model = report.model.with_name(name);
+    }
+    Ok(report)
+}
+
 /// Fit `kind` to `data` with `degrees` (per component; for 2D / cosine only y, z, rx).
 /// The model is named [`default_name`], names its data source, and carries its data
 /// domain ([`Dataset::domain`]). A fit that cannot be made is an error naming the data
