@@ -48,6 +48,8 @@ def main():
     print(f"skewwind.matrices, 1e4 points: {best * 1e3:.1f} ms ({best / 1e4 * 1e6:.1f} us/point)")
     b = np.broadcast_to(beta, (100, 100)).ravel()
     t = np.broadcast_to(theta, (100, 100)).ravel()
+    rust = skewwind._skewwind._bench_grid("costa3d", model, b.tolist(), t.tolist(), 30.0, args.repeat)
+    print(f"record::grid alone (pure Rust, same pool), 1e4 points: {rust * 1e3:.1f} ms; ratio {best / rust:.2f}")
     n = args.cli_calls
     t0 = time.perf_counter()
     for i in range(n):

@@ -264,12 +264,18 @@ fn stack(values: &[Option<&Value>], per_point: &[String], key: &str) -> Column {
                 .values()
                 .any(|v| numeric_shape(v).is_some() || v.is_object())
         {
-            let mut cols = BTreeMap::new();
-            for k in first.keys() {
-                let sub: Vec<Option<&Value>> =
-                    values.iter().map(|v| v.and_then(|o| o.get(k))).collect();
-                cols.insert(k.clone(), stack(&sub, &[], k));
-            }
+            use rayon::prelude::*;
+            // `per_point` names the record's own (top-level) keys
+            let pp: &[String] = if key.is_empty() { per_point } else { &[] };
+            let keys: Vec<&String> = first.keys().collect();
+            let cols: BTreeMap<String, Column> = keys
+                .par_iter()
+                .map(|k| {
+                    let sub: Vec<Option<&Value>> =
+                        values.iter().map(|v| v.and_then(|o| o.get(*k))).collect();
+                    ((*k).clone(), stack(&sub, pp, k))
+                })
+                .collect();
             return Column::Map(cols);
         }
     }
@@ -335,6 +341,34 @@ fn model_of(model: &Bound<'_, PyAny>) -> PyResult<Arc<dyn skewwind::coefficients
     skewwind::coefficients::load(&name).map_err(to_py)
 }
 
+/// Take the `_labels` / `_units` keys out of every record when they are the same at every
+/// point, and return them as JSON keys (`None`, and the records untouched, otherwise).
+fn shared_labels(
+    results: &mut [skewwind::Result<skewwind::record::Matrices>],
+) -> Option<Vec<(String, Value)>> {
+    let first = results.iter().find_map(|r| r.as_ref().ok())?;
+    let (labels, units) = (first.labels.clone(), first.units.clone());
+    let same = results
+        .iter()
+        .flatten()
+        .all(|r| r.labels == labels && r.units == units);
+    if !same {
+        return None;
+    }
+    for r in results.iter_mut().flatten() {
+        r.labels.clear();
+        r.units.clear();
+    }
+    let mut out = Vec::new();
+    for (k, v) in &labels {
+        out.push((k.clone(), serde_json::to_value(v).ok()?));
+    }
+    for (k, v) in &units {
+        out.push((k.clone(), serde_json::to_value(v).ok()?));
+    }
+    Some(out)
+}
+
 /// Flat index `i` of an array of `shape` as numpy spells it: `i` for 1-D, `(i, j)` else.
 fn index_label(i: usize, shape: &[usize]) -> String {
     if shape.len() <= 1 {
@@ -398,7 +432,11 @@ fn matrices_batch(
         .collect();
     let (errors, column) = py.detach(|| {
         use rayon::prelude::*;
-        let results = skewwind::record::grid(f, m.as_ref(), &points);
+        let mut results = skewwind::record::grid(f, m.as_ref(), &points);
+        // The `_labels` / `_units` siblings depend on the convention only (one per call):
+        // when every record's equal the first's, convert them once, not per point (the
+        // conversion of 10^4 copies cost more than the records' numbers).
+        let shared = shared_labels(&mut results);
         let values: Vec<Option<Value>> = results
             .par_iter()
             .map(|r| {
@@ -419,7 +457,13 @@ fn matrices_batch(
         let column = if refs.iter().all(Option::is_none) {
             None
         } else {
-            Some(stack(&refs, &per_point, ""))
+            let mut c = stack(&refs, &per_point, "");
+            if let (Column::Map(cols), Some(shared)) = (&mut c, shared) {
+                for (k, v) in shared {
+                    cols.insert(k, Column::Const(v));
+                }
+            }
+            Some(c)
         };
         (errors, column)
     });
@@ -551,6 +595,42 @@ fn bridge_modes(
     ))
 }
 
+/// Benchmark-only: the best wall time (s) of `repeat` runs of `record::grid` alone on the
+/// points (pure Rust on rayon's pool, no conversion), for `benchmarks/bench_matrices.py`'s
+/// ratio; the same as `cargo bench --bench record` without criterion.
+#[pyfunction]
+fn _bench_grid(
+    py: Python<'_>,
+    formulation: &str,
+    model: &Bound<'_, PyAny>,
+    beta_deg: Vec<f64>,
+    theta_deg: Vec<f64>,
+    u: f64,
+    repeat: usize,
+) -> PyResult<f64> {
+    let f = skewwind::formulation::by_id(formulation).map_err(to_py)?;
+    let m = model_of(model)?;
+    let points: Vec<Point> = beta_deg
+        .iter()
+        .zip(&theta_deg)
+        .map(|(&b, &t)| Point::new(b, t, u))
+        .collect();
+    Ok(py.detach(|| {
+        let mut best = f64::INFINITY;
+        for _ in 0..repeat.max(1) {
+            let t0 = std::time::Instant::now();
+            let r = skewwind::record::grid(f, m.as_ref(), &points);
+            let dt = t0.elapsed().as_secs_f64();
+            assert!(
+                r.iter().all(Result::is_ok),
+                "benchmark points must be valid"
+            );
+            best = best.min(dt);
+        }
+        best
+    }))
+}
+
 /// Test-only: panic inside the library's thread pool (proves a panic surfaces as
 /// `PanicException`, not as a `skewwind.Error`, and does not crash the interpreter).
 #[pyfunction]
@@ -576,6 +656,7 @@ fn _skewwind(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(audit, m)?)?;
     m.add_function(wrap_pyfunction!(bridge_modes, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
+    m.add_function(wrap_pyfunction!(_bench_grid, m)?)?;
     m.add(
         "PanicException",
         m.py().get_type::<pyo3::panic::PanicException>(),

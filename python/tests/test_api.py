@@ -40,7 +40,7 @@ def test_fit_default_equals_cli(cli, tmp_path):
 def test_fit_options_and_bad_csv(tmp_path, cli):
     res = skewwind.fit(approach="2d", degree=4, name="mine")
     assert res.model.name == "mine"
-    assert cli("fit", "--approach", "2d", "--degree", 4, "--name", "mine") .startswith(res.summary)
+    assert cli("fit", "--model", "2d", "--degree", 4, "--name", "mine") .startswith(res.summary)
     with pytest.raises(skewwind.InputError, match="table20"):
         skewwind.fit(approach="cosine", constraints="table20")
     with pytest.raises(skewwind.InputError, match="approach"):
@@ -68,3 +68,30 @@ def test_bridge_modes_equal_cli(cli):
     assert (np.abs(m.shapes).max(axis=0) > 0).all()
     with pytest.raises(skewwind.BridgeInputError):
         skewwind.bridge.modes(n=0)
+
+
+def _classic_quasisteady(cd, dcd, cl, dcl, cm, dcm):
+    """The nine non-zero quasi-steady forms as wawi's ``quasisteady_ads`` states them (k-free:
+    times v or v² there), coded here from their statement on the book page "From Python"."""
+    out = {f"{g}{i}": 0.0 for g in "PHA" for i in range(1, 7)}
+    out.update(P1=-2 * cd, P3=dcd, P5=cl - dcd, H1=-(dcl + cd), H3=dcl, H5=-2 * cl, A1=-dcm, A3=dcm, A5=-2 * cm)
+    return out
+
+
+@pytest.mark.parametrize("model", ["example", "bjornafjord-constrained"])
+def test_wawi_map(model):
+    r = skewwind.matrices(0.0, 0.0, 30.0, model, convention="scanlan")
+    c = dict(zip(r["components"], r["C_Ls"]))
+    d = dict(zip(r["components"], r["C_Ls_dtheta"]))
+    want = _classic_quasisteady(
+        cd=c["Cy"], dcd=d["Cy"] + c["Cz"], cl=c["Cz"], dcl=d["Cz"] - c["Cy"], cm=-c["Crx"], dcm=-d["Crx"]
+    )
+    fd = r["flutter_derivatives"]
+    got = {n: float(fd[n]["jacobian"]) for n in want}
+    for n in want:
+        assert abs(got[n] - want[n]) <= 1e-12 * (1 + abs(want[n])), (n, got[n], want[n])
+    assert abs(got["H1"]) > 1.0  # real numbers, not an all-zero record
+    # the three lines of the book page give wawi's functions of the reduced velocity v
+    ads = {n: (lambda v, x=float(fd[n]["jacobian"]), p=1 + (n[1] in "346"): x * v**p) for n in fd}
+    v = 2.5
+    assert ads["H1"](v) == got["H1"] * v and ads["H3"](v) == got["H3"] * v**2

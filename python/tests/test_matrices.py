@@ -69,7 +69,7 @@ CASES = [
     ("normal", "example", 0.0, 4.0, 25.0, {}),
     ("costa2d", "bjornafjord-2d", 60.0, 2.0, 30.0, {"convention": "scanlan"}),
     ("costa2d1d", "example", 88.0, 1.0, 30.0, {}),
-    ("cosine", "bjornafjord-cosine", 20.0, 0.0, 30.0, {}),
+    ("cosine", "bjornafjord-2d", 20.0, 0.0, 30.0, {}),
     ("zhu", "example", 40.0, 6.0, 30.0, {"rho": 1.2, "B": 30.0, "H": 4.0}),
     ("consultancy", "example", 15.0, 0.0, 30.0, {}),
 ]
