@@ -80,3 +80,90 @@ fn clarifications_are_counted_apart_from_errata() {
         set.samples.len()
     );
 }
+
+/// Every register entry states whether a mark lost in the PDF extraction could explain it
+/// ([`audit::Extraction`]), and the kind agrees: `extraction-suspect` exactly when a lost
+/// mark could and the text cannot rule it out; an erratum only when it is not a mark or
+/// the extraction keeps the same kind of mark nearby.
+#[test]
+fn every_register_entry_states_its_extraction_case() {
+    let mut errata = 0;
+    for c in audit::registry::all() {
+        let Some(e) = c.erratum else { continue };
+        assert!(!e.extraction.why().is_empty(), "{}", e.id);
+        match (e.kind, e.extraction) {
+            (audit::ErratumKind::ExtractionSuspect, audit::Extraction::Suspect(_)) => {}
+            (audit::ErratumKind::ExtractionSuspect, x) | (_, x @ audit::Extraction::Suspect(_)) => {
+                panic!("{}: kind {:?} with extraction case {x:?}", e.id, e.kind)
+            }
+            (audit::ErratumKind::Erratum, _) => errata += 1,
+            (_, audit::Extraction::NotAMark(_)) => {}
+            (k, x) => panic!("{}: a {k:?} is not a mark, found {x:?}", e.id),
+        }
+    }
+    assert!(errata >= 15, "{errata}");
+}
+
+fn suspect_run() -> skewwind::Result<audit::Measured> {
+    Ok(audit::Measured {
+        printed: 0.3,
+        corrected: Some(0.0),
+    })
+}
+
+static SUSPECT: audit::Erratum = audit::Erratum {
+    id: "test-suspect",
+    kind: audit::ErratumKind::ExtractionSuspect,
+    source: "costa2023",
+    equation: "188",
+    entry: "a test entry",
+    printed: "x",
+    derived: "x²",
+    evidence: "a test",
+    extraction: audit::Extraction::Suspect("a lost exponent; nothing nearby rules it out"),
+};
+
+static SUSPECT_CHECK: audit::Check = audit::Check {
+    id: "test.suspect",
+    source: "costa2023",
+    audits: &["188"],
+    uses: &[],
+    compares: "a test",
+    measure: audit::Measure::Relative,
+    tolerance: 1e-10,
+    erratum: Some(&SUSPECT),
+    code: &[],
+    run: audit::Run::Once(suspect_run),
+};
+
+/// A reproduced extraction suspect is reported as such, does not fail the audit, gives
+/// its equation the register status "extraction suspect", and its register entry says
+/// to check the typeset PDF.
+#[test]
+fn an_extraction_suspect_does_not_fail_the_audit() {
+    let results = audit::run_checks(&[&SUSPECT_CHECK], &[], &[]);
+    assert_eq!(results[0].status, audit::Status::Erratum);
+    assert_eq!(report::status_key(&results[0]), "extraction-suspect");
+    assert!(report::all_passed(&results));
+    assert_eq!(
+        report::summary(&results),
+        "0 exact, 0 erratum, 1 extraction suspect, 0 failed"
+    );
+    let v = report::json(&results, 1);
+    assert_eq!(v["summary"]["extraction_suspect"], 1);
+    assert_eq!(v["summary"]["erratum"], 0);
+    let validator = jsonschema::validator_for(&schema()).expect("a valid schema");
+    assert!(validator.is_valid(&v));
+    let inv = audit::register::inventory().unwrap();
+    let eq = inv
+        .iter()
+        .find(|e| e.source == "costa2023" && e.id == "188")
+        .unwrap();
+    assert_eq!(
+        audit::register::status_of(eq, &results).0,
+        audit::register::EqStatus::ExtractionSuspect
+    );
+    let page = audit::register::errata_markdown(&results).unwrap();
+    assert!(page.contains("## Extraction suspects"), "{page}");
+    assert!(page.contains("**Action**: check against the typeset PDF"));
+}

@@ -71,6 +71,9 @@ pub enum EqStatus {
     Erratum,
     /// A claim of the source that the audit refutes.
     RefutedClaim,
+    /// A discrepancy a mark lost in the PDF extraction could explain: check against the
+    /// typeset PDF (not an erratum until then, and not a failure).
+    ExtractionSuspect,
     /// A check that names it failed.
     Failed,
     /// No check names it yet.
@@ -84,6 +87,7 @@ impl EqStatus {
             EqStatus::Exact => "exact",
             EqStatus::Erratum => "erratum",
             EqStatus::RefutedClaim => "refuted claim",
+            EqStatus::ExtractionSuspect => "extraction suspect",
             EqStatus::Failed => "failed",
             EqStatus::NotAudited => "not yet audited",
         }
@@ -115,6 +119,11 @@ pub fn status_of<'a>(
         .any(|r| reproduced(r, ErratumKind::RefutedClaim))
     {
         EqStatus::RefutedClaim
+    } else if naming
+        .iter()
+        .any(|r| reproduced(r, ErratumKind::ExtractionSuspect))
+    {
+        EqStatus::ExtractionSuspect
     } else {
         EqStatus::Exact
     };
@@ -226,7 +235,11 @@ pub fn errata_markdown(results: &[CheckResult]) -> Result<String> {
          every check that audits it, possibly under a documented reading of an ambiguous definition — \
          a *clarification*), **erratum** (the printed form is wrong as documented and the \
          corrected form passes), **refuted claim** (a claim made in words that the audit refutes), \
-         **failed**, or **not yet audited**. The consultancy report prints no \
+         **extraction suspect** (a discrepancy that a superscript, sign or exponent lost in the \
+         extraction of the source's PDF could explain and the text around cannot rule out: \
+         check against the typeset PDF; it fails nothing), **failed**, or **not yet audited**. \
+         Each entry's **Extraction** line says whether a lost mark could explain it, and why \
+         not. The consultancy report prints no \
          equation numbers; its formulas carry stable ids `S<section>-<k>` (see \
          `data/equations/README.md`).\n\n",
     );
@@ -250,6 +263,13 @@ pub fn errata_markdown(results: &[CheckResult]) -> Result<String> {
             "Refuted claims",
             "None: every claim audited so far holds.",
         ),
+        (
+            ErratumKind::ExtractionSuspect,
+            "Extraction suspects",
+            "None: every discrepancy above is either not a mark the PDF extraction could \
+             lose, or the extraction keeps the same kind of mark nearby (each entry's \
+             **Extraction** line says which, and why).",
+        ),
     ] {
         out.push_str(&format!("\n## {title}\n\n"));
         let mut any = false;
@@ -259,8 +279,14 @@ pub fn errata_markdown(results: &[CheckResult]) -> Result<String> {
             };
             any = true;
             out.push_str(&format!(
-                "### {} {{#{}}}\n\n- **Equation**: {} ({}), {}\n- **Printed**: {}\n- **Derived**: {}\n- **Evidence**: {}\n- **Check**: [`{}`](audit.md#{}) — {}\n\n",
+                "### {} {{#{}}}\n\n- **Equation**: {} ({}), {}\n- **Printed**: {}\n- **Derived**: {}\n- **Evidence**: {}\n- **Extraction**: {}: {}{}\n- **Check**: [`{}`](audit.md#{}) — {}\n\n",
                 e.id, e.id, e.equation, e.source, e.entry, e.printed, e.derived, e.evidence,
+                e.extraction.case(), e.extraction.why(),
+                if kind == ErratumKind::ExtractionSuspect {
+                    format!(". **Action**: {}", crate::check::EXTRACTION_ACTION)
+                } else {
+                    String::new()
+                },
                 r.check.id, super::report::anchor(r.check.id), r.label()
             ));
         }

@@ -21,7 +21,7 @@ fn corrected(r: &CheckResult) -> String {
     r.max_corrected.map(fmt_err).unwrap_or_else(|| "—".into())
 }
 
-/// `N exact, N erratum, [N clarification, N refuted claim,] N failed`: the count of each
+/// `N exact, N erratum, [N clarification, N refuted claim, N extraction suspect,] N failed`: the count of each
 /// reported status (the kinds of reproduced errata apart).
 pub fn summary(results: &[CheckResult]) -> String {
     let count = |label: &str| results.iter().filter(|r| r.label() == label).count();
@@ -29,7 +29,7 @@ pub fn summary(results: &[CheckResult]) -> String {
         format!("{} exact", count("exact")),
         format!("{} erratum", count("erratum")),
     ];
-    for kind in ["clarification", "refuted claim"] {
+    for kind in ["clarification", "refuted claim", "extraction suspect"] {
         let n = count(kind);
         if n > 0 {
             parts.push(format!("{n} {kind}"));
@@ -139,13 +139,15 @@ fn json_number(x: f64) -> serde_json::Value {
 }
 
 /// The status of a result as JSON reports it: `exact`, `failed`, or the kind of the
-/// reproduced discrepancy (`erratum`, `clarification`, `refuted-claim`).
+/// reproduced discrepancy (`erratum`, `clarification`, `refuted-claim`,
+/// `extraction-suspect`).
 pub fn status_key(r: &CheckResult) -> &'static str {
     match (r.status, r.check.erratum) {
         (Status::Erratum, Some(e)) => match e.kind {
             ErratumKind::Erratum => "erratum",
             ErratumKind::Clarification => "clarification",
             ErratumKind::RefutedClaim => "refuted-claim",
+            ErratumKind::ExtractionSuspect => "extraction-suspect",
         },
         (Status::Exact, _) => "exact",
         _ => "failed",
@@ -153,11 +155,12 @@ pub fn status_key(r: &CheckResult) -> &'static str {
 }
 
 /// The statuses of [`status_key`], in report order.
-pub const STATUS_KEYS: [&str; 5] = [
+pub const STATUS_KEYS: [&str; 6] = [
     "exact",
     "erratum",
     "clarification",
     "refuted-claim",
+    "extraction-suspect",
     "failed",
 ];
 

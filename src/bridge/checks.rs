@@ -736,6 +736,7 @@ pub static ERR_K21: Erratum = Erratum {
         keeps_transpose!(),
         ", and eq. 183's line (seed line 3522) reads 'K_Ls,12 = K_Ls,21 =' with none. (That the printed K12 is unsymmetric, (2,6) = +6EIz/L², (6,2) = −6EIz/L², shows only that the relation needs a transpose: a dropped ᵀ would look the same)"
     ),
+    extraction: crate::check::Extraction::MarkKept("a dropped ᵀ on K_Ls,21 would read the same, but the extraction keeps ᵀ, even where it displaces it (eq. 178's ᵀ on a line of its own, seed line 2953), on matrices and vectors (eqs 41–48, 176–178; '[u, v, w]ᵀ' at seed lines 3108 and 3117, a page before), and no stray ᵀ appears anywhere in Ch. 4's lines 3117–3800"),
 };
 
 /// Eq. (187): $`K_{Geom,21} = K_{Geom,12}`$.
@@ -752,6 +753,7 @@ pub static ERR_KG21: Erratum = Erratum {
         keeps_transpose!(),
         ", and eq. 187's line (seed line 3620) reads 'K_Geom,Ls,12 = K_Geom,Ls,21 =' with none"
     ),
+    extraction: crate::check::Extraction::MarkKept("as costa2023-eq183-k21: the extraction keeps ᵀ (eqs 176–178, seed lines 3108, 3117) and leaves no stray ᵀ near eq. 187"),
 };
 
 /// Eq. (187), entry (5,5).
@@ -764,6 +766,7 @@ pub static ERR_KG55: Erratum = Erratum {
     printed: "+N̄L/30",
     derived: "−N̄L/30",
     evidence: "exact energy ½∫N w'² on the x–z bending DOFs; the x–y counterpart (6,6) is printed −N̄L/30 and a circular section must be invariant under rotation about x. The extracted sign is unambiguous ('𝑁𝑁�𝐿𝐿/30' vs '−𝑁𝑁�𝐿𝐿/30' on the same row pattern), and the thesis author's companion code has the same +L/30·N in its θy1–θy2 entry (geom_stiff_matrix_12b_local_func in mass_and_stiffness_matrix.py, github.com/costabm/floating_bridge_inhomogeneous_skew_winds; −L/30·N for θz1–θz2), where it is inactive (N = 0)",
+    extraction: crate::check::Extraction::MarkKept("a lost minus could make +N̄L/30 from −N̄L/30, but the same extracted block keeps every other minus ('−36N̄/30L', '−N̄/10', '−N̄e0²', '−N̄L/30' on the next row), and the thesis author's companion code has the same + sign (see the evidence): the print is the source's"),
 };
 
 /// Eqs (186)–(188), torsion entries.
@@ -776,6 +779,7 @@ pub static ERR_KG_TORSION: Erratum = Erratum {
     printed: "±N̄e0²",
     derived: "±N̄e0²/L",
     evidence: "units (torsional stiffness is N m/rad, N̄e0² is N m²) and the exact Wagner energy ½∫N e0² θ'² on the torsion DOFs. Unlikely to be an extraction loss: the same extracted blocks keep every other '/L' ('36𝑁𝑁�/30𝐿𝐿', '2𝑁𝑁�𝐿𝐿/15'); the printed form is wrong either way",
+    extraction: crate::check::Extraction::MarkKept("a lost '/L' could explain N̄e0² for N̄e0²/L, but the same extracted blocks keep every other '/L' and both fraction forms ('36N̄/30L', '2N̄L/15', 'N̄ 10⁄' with a displaced solidus)"),
 };
 
 /// Below eq. (188): $`e_0^2`$.
@@ -788,6 +792,7 @@ pub static ERR_E0: Erratum = Erratum {
     printed: "e0² = iy² + iz² + ey + ez",
     derived: "e0² = iy² + iz² + ey² + ez²",
     evidence: "polar radius of gyration about the shear centre of a random solid rectangle by quadrature; dimensions (m² vs m). Missing in print, not lost in extraction: the same extracted line (seed line 3675, '𝑒𝑒02 = 𝑖𝑖𝑦𝑦2 + 𝑖𝑖𝑧𝑧2 + 𝑒𝑒𝑦𝑦 + 𝑒𝑒𝑧𝑧') keeps the exponent 2 of e0, iy and iz and has none after ey, ez",
+    extraction: crate::check::Extraction::MarkKept("lost exponents could explain ey, ez for ey², ez², but the same extracted line (seed line 3675) keeps the exponent 2 of e0, iy and iz"),
 };
 
 /// Eqs (186)–(188), bending-moment terms.
@@ -800,6 +805,7 @@ pub static ERR_KG_MOMENTS: Erratum = Erratum {
     printed: "±M̄y, ±M̄z",
     derived: "dimensionally ±M̄y/L, ±M̄z/L (force per radian); the full moment terms are not derived (M̄ = 0 in the model)",
     evidence: "dimensional homogeneity only: under a change of length unit the printed matrix does not transform as a stiffness, the M̄/L form does. This confirms the printed units are wrong, not the complete moment terms",
+    extraction: crate::check::Extraction::MarkKept("a lost '/L' could explain ±M̄y for ±M̄y/L, but the same matrices keep every other '/L' and the displaced-solidus form ('N̄ 10⁄'), and the M̄ entries read alike in all three of eqs 186–188"),
 };
 
 /// Eqs (186)–(188): the eccentric couplings the printed matrix omits.
@@ -812,6 +818,7 @@ pub static ERR_KG_ECCENTRIC: Erratum = Erratum {
     printed: "no N̄ term there (only the M̄ terms): e enters only through e0² = iy² + iz² + ey² + ez²",
     derived: "+N̄ez/L on uy–θx and −N̄ey/L on uz–θx (thesis' e: shear centre relative to the centroid; signs at (uy1, θx1), (uz1, θx1), reversed across the nodes), from 2U_G = ∫N̄[(v' + ez θ')² + (w' − ey θ')² + (iy² + iz²)θ'²]",
     evidence: "whole-matrix comparison, random e ≠ 0, every other correction applied, against the exact work of the axial force acting at the centroid with shear-centre DOFs (the form of Timoshenko & Gere, Theory of Elastic Stability, §5.4, and Trahair, Flexural-Torsional Buckling of Structures, for asymmetric sections). The printed e0² is the θ'² coefficient of the same expansion, so the thesis keeps its e² terms and drops the cross terms. skewwind includes the couplings (local_geometric_stiffness); inactive in the model (e = 0)",
+    extraction: crate::check::Extraction::NotAMark("whole terms (N̄ez/L, N̄ey/L) are absent, not a mark of a term"),
 };
 
 /// Sign convention of $`\bar N`$.
@@ -824,6 +831,7 @@ pub static ERR_SIGN: Erratum = Erratum {
     printed: "K_eff = K − K_Geom(N̄), N̄ 'the time-averaged axial force' (its sign is not stated)",
     derived: "N̄ compression-positive (N̄ = −N, N tension-positive): K − K_Geom(N̄) = K + K_G(N), the exact energy matrix, and tension stiffens as the text says",
     evidence: "whole matrices with random N of either sign and K_Geom with every documented correction: reading N̄ as tension, the printed combination softens a tensioned element, against the text; compression-positive N̄ reproduces the energy exactly. This is the convention of the thesis author's companion code ('positive N means compression!', geom_stiff_matrix_12b_local_func in mass_and_stiffness_matrix.py, github.com/costabm/floating_bridge_inhomogeneous_skew_winds) and of stability texts, which write K − P K_G with P the compressive load (e.g. Timoshenko & Gere). A convention left implicit, not an error: eq. 185's partition and the printed matrix hold under it",
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
 };
 
 /// Eq. (191): $`M_{21} = M_{12}`$.
@@ -840,6 +848,7 @@ pub static ERR_M21: Erratum = Erratum {
         keeps_transpose!(),
         ", and eq. 191's line (seed line 3723) reads 'M_Ls,12 = M_Ls,21 =' with none"
     ),
+    extraction: crate::check::Extraction::MarkKept("as costa2023-eq183-k21: the extraction keeps ᵀ (eqs 176–178, seed lines 3108, 3117) and leaves no stray ᵀ near eq. 191"),
 };
 
 /// Eq. (191), entry (4,6).
@@ -852,6 +861,7 @@ pub static ERR_M46: Erratum = Erratum {
     printed: "−14 my L ez (× L/420)",
     derived: "+14 my L ez (× L/420)",
     evidence: "−my ez ∫(1−ξ)N4 dx = +my ez L²/30; exact kinetic energy with random ez ≠ 0 and unequal masses; mirror symmetry with (4,5) = +14 mz L ey. Inactive in the model (ez = 0)",
+    extraction: crate::check::Extraction::MarkKept("the printed '−14myLez' has a minus the derivation does not; an extraction loses marks rather than adding them, and the same extracted matrix keeps the signs of its mirror entry (4,5) '14mzLey' and of '−63myez', '−13mzL'"),
 };
 
 /// Eqs (190)–(192): which $`(e_y, e_z)`$ the eccentric mass terms need.
@@ -864,6 +874,7 @@ pub static ERR_ECCENTRICITY: Erratum = Erratum {
     printed: "ey, ez 'the coordinates of the shear centre with respect to the centroid' — in the where-clause of eqs 185–188 (below eq. 188); the where-clause of eqs 189–192 defines only mx, my, mz and mθ",
     derived: "in eqs 190–192, (ey, ez) = the mass centre (centroid) relative to the reference (shear-centre) axis of the DOFs: the negative of that where-clause. skewwind's BeamSection uses this convention",
     evidence: "whole printed mass matrix (documented corrections applied) against the exact kinetic energy, random e ≠ 0: exact with the mass centre at +e from the DOF axis; with the where-clause carried over (mass centre at −e from shear-centre DOFs, the axis eqs 186–188 imply, their e0² being the polar radius of gyration about the shear centre) every eccentric term has the wrong sign. Not a handedness artefact if θx is right-handed like θy, θz (eq. 182's couplings fix θz = v', θy = −w'). The thesis author's companion code has no eccentric mass terms (e = 0), so it does not settle the sign. A clarification: e is never defined for eqs 190–192, and it is zero in the model",
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
 };
 
 /// Eqs (189)–(192), $`m_\theta`$.
@@ -876,6 +887,7 @@ pub static ERR_MTHETA: Erratum = Erratum {
     printed: "mθ 'the rotational mass per unit length (SI base units: kg m²)' — the thesis does not say about which axis",
     derived: "mθ about the reference (shear-centre) axis of the DOFs: mθ = I_c + my ez² + mz ey², I_c the polar mass inertia about the mass centre (I_c + m(ey² + ez²) for equal masses)",
     evidence: "whole printed mass matrix (documented corrections applied) against the exact kinetic energy with random e ≠ 0 and my ≠ mz: with mθ = I_c the θx entries miss my ez² + mz ey², with the parallel-axis form the matrix is exact. A clarification: the text leaves the axis open, and the readings coincide at e = 0, as in the model (where mθ = m(Iy + Iz)/A)",
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
 };
 
 /// Eq. (193): one-sided transformation.
@@ -888,6 +900,7 @@ pub static ERR_T193: Erratum = Erratum {
     printed: "K_Gs = T_GsLs (K_Ls − K_Geom,Ls)",
     derived: "K_Gs = Tᵀ K_eff,Ls T (congruence, u_Ls = T u_Gs)",
     evidence: "exact energy matrix in global DOFs of a randomly oriented element; the one-sided product is unsymmetric and changes the eigenvalues. The extracted text has a single T on one side in both 193 and 194 (seed lines 3800, 3802); the thesis author's companion code applies the congruence (T_LsGsᵀ A_local T_LsGs, transformations.py and mass_and_stiffness_matrix.py)",
+    extraction: crate::check::Extraction::NotAMark("a whole factor (the right-hand T) is missing and the left one is not transposed; the extraction keeps both factors and the ᵀ of congruences elsewhere (eqs 41, 44)"),
 };
 
 /// Eq. (194): one-sided transformation.
@@ -901,6 +914,9 @@ pub static ERR_T194: Erratum = Erratum {
     derived: "M_Gs = Tᵀ M_Ls T",
     evidence:
         "exact kinetic-energy matrix in global DOFs of a randomly oriented element, as eq. 193",
+    extraction: crate::check::Extraction::NotAMark(
+        "as costa2023-eq193-congruence: a whole factor is missing",
+    ),
 };
 
 macro_rules! bridge_check {

@@ -40,7 +40,52 @@ pub enum ErratumKind {
     /// A claim the source makes in words (an equivalence, an approximation being exact)
     /// that the audit refutes.
     RefutedClaim,
+    /// A discrepancy that a superscript, sign or exponent lost in the extraction of the
+    /// source's PDF could explain, and the text around it cannot rule out
+    /// ([`Extraction::Suspect`]). Its action is "check against the typeset PDF"; it does
+    /// not fail the audit, and it does not make the equation an erratum.
+    ExtractionSuspect,
 }
+
+/// What "check against the typeset PDF" means for an [`ErratumKind::ExtractionSuspect`].
+pub const EXTRACTION_ACTION: &str = "check against the typeset PDF";
+
+/// How the extracted source text bears on a documented discrepancy: every register entry
+/// states which case it is, and why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Extraction {
+    /// Not a discrepancy a lost mark could make: a whole term or factor, a reading of a
+    /// definition, a claim in words, or a form not taken from an extracted PDF.
+    NotAMark(&'static str),
+    /// A lost superscript, sign or exponent could make it, but the extraction demonstrably
+    /// keeps the same kind of mark nearby: the entry stays an erratum.
+    MarkKept(&'static str),
+    /// A lost mark could make it and the text around cannot rule that out
+    /// ([`ErratumKind::ExtractionSuspect`]).
+    Suspect(&'static str),
+}
+
+impl Extraction {
+    /// The case, as the register names it.
+    pub fn case(&self) -> &'static str {
+        match self {
+            Extraction::NotAMark(_) => "not a mark the extraction could lose",
+            Extraction::MarkKept(_) => "the extraction keeps the same kind of mark nearby",
+            Extraction::Suspect(_) => "a lost mark could explain it",
+        }
+    }
+    /// Why.
+    pub fn why(&self) -> &'static str {
+        match self {
+            Extraction::NotAMark(w) | Extraction::MarkKept(w) | Extraction::Suspect(w) => w,
+        }
+    }
+}
+
+/// [`Extraction::NotAMark`] for a clarification: a reading of a definition.
+pub const A_READING: &str = "a clarification concerns how a definition is read, not a printed mark";
+/// [`Extraction::NotAMark`] for a refuted claim: words, not a formula.
+pub const A_CLAIM: &str = "a refuted claim is made in words, not in a printed mark";
 
 impl ErratumKind {
     /// Display name.
@@ -49,6 +94,7 @@ impl ErratumKind {
             ErratumKind::Erratum => "erratum",
             ErratumKind::Clarification => "clarification",
             ErratumKind::RefutedClaim => "refuted claim",
+            ErratumKind::ExtractionSuspect => "extraction suspect",
         }
     }
 }
@@ -72,6 +118,8 @@ pub struct Erratum {
     pub derived: &'static str,
     /// Why we believe it (and how a misreading of the extracted text was ruled out).
     pub evidence: &'static str,
+    /// Whether a mark lost in the extraction could explain it, and why (not).
+    pub extraction: Extraction,
 }
 
 /// A documented restriction of some checks' domain: the inputs they skip, and why. A

@@ -228,6 +228,7 @@ const TOL: f64 = 1e-10;
 static ERR_212: Erratum = Erratum {
     id: "costa2023-eq212-mirror",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "212",
     entry: "C_i(β = 0°, θ) cos²β for a wind from behind the girder (cos β < 0)",

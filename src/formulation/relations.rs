@@ -168,6 +168,7 @@ fn check_mean_loads(s: &Sample) -> Result<Option<Measured>> {
 static ERR_553: Erratum = Erratum {
     id: "costa2023-sec553-theta0",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "212",
     entry: "Sec. 5.5.3: \"The Cosine rule is identical to the 2D approach when θ = 0\"",

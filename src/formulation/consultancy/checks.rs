@@ -396,6 +396,7 @@ macro_rules! ruled_out {
 pub static ALPHA_READING: Erratum = Erratum {
     id: "consultancy-S2.3.2-6-reading",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "consultancy",
     equation: "S2.3.2-6",
     entry: "α′ ≈ w/U as the increment of the angle of attack",
@@ -408,6 +409,7 @@ pub static ALPHA_READING: Erratum = Erratum {
 pub static BETA_SEC: Erratum = Erratum {
     id: "consultancy-S2.3.2-7-sec",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-7",
     entry: "β′ as the increment of the skew angle",
@@ -423,6 +425,7 @@ pub static BETA_SEC: Erratum = Erratum {
 pub static F_WP_SEC: Erratum = Erratum {
     id: "consultancy-S2.3.2-8-sec",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-8, S2.3.2-9",
     entry: "the v term of F_W′ and M_W′",
@@ -435,6 +438,7 @@ pub static F_WP_SEC: Erratum = Erratum {
 pub static T_WP_W_ROLL: Erratum = Erratum {
     id: "consultancy-S2.3.2-12-roll",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-12",
     entry: "(2,3) and (3,2)",
@@ -450,6 +454,7 @@ pub static T_WP_W_ROLL: Erratum = Erratum {
 pub static ROW_FX: Erratum = Erratum {
     id: "consultancy-S2.3.2-15-v",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-15",
     entry: "F_X, v entry (× ½ρU)",
@@ -465,6 +470,7 @@ pub static ROW_FX: Erratum = Erratum {
 pub static ROW_FY: Erratum = Erratum {
     id: "consultancy-S2.3.2-16-v",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-16",
     entry: "F_Y, v entry (× ½ρU)",
@@ -480,6 +486,7 @@ pub static ROW_FY: Erratum = Erratum {
 pub static ROW_FZ: Erratum = Erratum {
     id: "consultancy-S2.3.2-17-v",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-17",
     entry: "F_Z, v entry (× ½ρU)",
@@ -495,6 +502,7 @@ pub static ROW_FZ: Erratum = Erratum {
 pub static ROW_MY: Erratum = Erratum {
     id: "consultancy-S2.3.2-19-v",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-19",
     entry: "M_Y, v entry (× ½ρU)",
@@ -510,6 +518,7 @@ pub static ROW_MY: Erratum = Erratum {
 pub static ROW_MZ: Erratum = Erratum {
     id: "consultancy-S2.3.2-20-v",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "consultancy",
     equation: "S2.3.2-20",
     entry: "M_Z, v entry (× ½ρU)",

@@ -218,6 +218,7 @@ pub static NEAR_ZERO_UX: Restriction = Restriction {
 static ERR_157: Erratum = Erratum {
     id: "costa2023-eq157-cx",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "157",
     entry: "C_x of eqs 157–169: Sec. 3.6.4 (C_x(β = −π/2, θ = 0), non-negative) against Sec. 5.6.2 (\"the estimated value of C_x at β = 90° ∧ θ = 0°\")",

@@ -477,6 +477,7 @@ fn check_band_rule(s: &Sample) -> Result<Option<Measured>> {
 static ERR_141: Erratum = Erratum {
     id: "costa2023-eq141-agw",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "141",
     entry: "middle member: the vector the chain T_LnwLs T_GwLsᵀ acts on",
@@ -488,6 +489,7 @@ static ERR_141: Erratum = Erratum {
 static ERR_148: Erratum = Erratum {
     id: "costa2023-eq148-readings",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "148",
     entry: "the rotation in the bracket, `2𝑆𝑆𝑆𝑆𝛥𝛥𝑟𝑟𝑟𝑟`",
@@ -499,6 +501,7 @@ static ERR_148: Erratum = Erratum {
 static ERR_149: Erratum = Erratum {
     id: "costa2023-eq149-readings",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "149",
     entry: "the rotation in the numerator, `𝑆𝑆𝑆𝑆𝛥𝛥𝑟𝑟𝑟𝑟`",
@@ -510,6 +513,7 @@ static ERR_149: Erratum = Erratum {
 static ERR_150: Erratum = Erratum {
     id: "costa2023-eq150-readings",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "150",
     entry: "the four `𝛥𝛥𝑟𝑟𝑟𝑟` entries (1,2), (2,1), (2,3), (3,2)",
@@ -521,6 +525,7 @@ static ERR_150: Erratum = Erratum {
 static ERR_154: Erratum = Erratum {
     id: "costa2023-eq154-readings",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "costa2023",
     equation: "154",
     entry: "the column labels `𝑨𝑨𝜟𝜟𝒓𝒓𝒓𝒓 𝑨𝑨𝜟𝜟𝑴𝑴 𝑨𝑨𝜟𝜟𝒓𝒓𝒓𝒓` (eq 153) and the (1,3), (3,3) factors `2𝑆𝑆𝑆𝑆𝐶𝐶𝐷𝐷`, `2𝑆𝑆𝑆𝑆𝐶𝐶𝐿𝐿`",

@@ -509,6 +509,7 @@ fn check_axis_flip(s: &Sample) -> Result<Option<Measured>> {
 static XUZHU_EQ2: Erratum = Erratum {
     id: "xuzhu-eq2-convention",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "xuzhu",
     equation: "2",
     entry: "β̄ = sin⁻¹(−t11/√(t11² + t21²))",
@@ -520,6 +521,7 @@ static XUZHU_EQ2: Erratum = Erratum {
 static XUZHU_EQ8_22: Erratum = Erratum {
     id: "xuzhu-eq8-entry22",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "xuzhu",
     equation: "8",
     entry: "(2,2), the v column of the drag row",
@@ -531,6 +533,7 @@ static XUZHU_EQ8_22: Erratum = Erratum {
 static XUZHU_EQ8_MQ: Erratum = Erratum {
     id: "xuzhu-eq8-mq",
     kind: ErratumKind::Clarification,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_READING),
     source: "xuzhu",
     equation: "8",
     entry: "(4,2), (5,3), (6,1)–(6,3): C_{M_q̄}",
@@ -542,6 +545,7 @@ static XUZHU_EQ8_MQ: Erratum = Erratum {
 static ZHU2002_BETA_TT: Erratum = Erratum {
     id: "zhu2002-eq5-12b-beta",
     kind: ErratumKind::Erratum,
+    extraction: crate::check::Extraction::NotAMark("the printed form is a reconstruction from thesis Table 1 whose row says in words that Δr_z ≠ Δr_Zw/cos θ for θ ≠ 0; the garbled glyph 'Δrr?' is read from that condition (see the evidence), so the discrepancy does not rest on a mark"),
     source: "zhu2002",
     equation: "5-12b (Zhu 2002; reconstructed from thesis Table 1)",
     entry: "β~~, the bridge-rotation term",
@@ -553,6 +557,7 @@ static ZHU2002_BETA_TT: Erratum = Erratum {
 static ZHU2002_STIFFNESS: Erratum = Erratum {
     id: "zhu2002-eq5-13-stiffness",
     kind: ErratumKind::Erratum,
+    extraction: crate::check::Extraction::NotAMark("a whole motion-dependent transformation is absent, reconstructed from Table 1's words"),
     source: "zhu2002",
     equation: "5-13 (Zhu 2002; reconstructed from thesis Table 1)",
     entry: "A_Δ,Gw, the rotation columns",
@@ -564,6 +569,7 @@ static ZHU2002_STIFFNESS: Erratum = Erratum {
 static ZHU2002_P3H3A3: Erratum = Erratum {
     id: "zhu2002-eq5-16-p3-h3-a3",
     kind: ErratumKind::Erratum,
+    extraction: crate::check::Extraction::NotAMark("the printed form is the thesis author's public script, a text source and not a PDF extraction, and whole terms differ"),
     source: "zhu2002",
     equation: "5-16 (Zhu 2002; reconstructed: the transcription in the thesis author's public script)",
     entry: "P3*, H3*, A3*",
@@ -575,6 +581,7 @@ static ZHU2002_P3H3A3: Erratum = Erratum {
 static ZHU2002_P5: Erratum = Erratum {
     id: "zhu2002-eq5-16c-p5",
     kind: ErratumKind::Erratum,
+    extraction: crate::check::Extraction::NotAMark("the printed form is the thesis author's public script (a text source, not an extraction); Table 1 states the typo in words, and the extraction has distinct glyphs for β̄ and θ̄ (see the evidence)"),
     source: "zhu2002",
     equation: "5-16c (Zhu 2002; reconstructed: the transcription in the thesis author's public script)",
     entry: "P5*, the C'θ_Cq̄ term",
@@ -586,6 +593,7 @@ static ZHU2002_P5: Erratum = Erratum {
 static CLAIM_B_THETA0: Erratum = Erratum {
     id: "table1-claim-b-theta0",
     kind: ErratumKind::RefutedClaim,
+    extraction: crate::check::Extraction::NotAMark(crate::check::A_CLAIM),
     source: "costa2023",
     equation: "Table 1 (Sec. 3.8), row 'motion-dependent forces', as paraphrased by issue 11 claim (b)",
     entry: "P3*, H3*, A3* of Zhu's eq 5-16 (reconstructed) 'agree at θ = 0'",
