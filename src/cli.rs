@@ -43,15 +43,34 @@ pub enum MatricesFormat {
     Csv,
 }
 
-const MODELS_HELP: &str =
-    "Coefficient file (JSON) or built-in model name: example, bjornafjord-constrained, \
+/// The `--coefficients` help: every built-in model (a macro so that a command can append
+/// its own note with `concat!`).
+#[macro_export]
+macro_rules! models_help {
+    () => {
+        "Coefficient file (JSON) or built-in model name: example (an invented model that exercises \
+every term, ten times a real deck's drag), example-deck (a realistic closed-box deck under this \
+normalisation: C_y = 0.075 at B = 31 m, i.e. C_D = 0.66 on the depth D = 3.5 m), \
+bjornafjord-constrained, \
 bjornafjord-free, bjornafjord-2d, bjornafjord-cosine, author-2d-fit-cons (the thesis author's \
 own constrained fit). The fitted models carry their data domain and points outside it are \
 flagged as extrapolated; a polynomial file (schema version 1, e.g. example) carries none, so \
 nothing is flagged for it. The 2D formulations (costa2d, costa2d1d) and cosine read the model's \
 beta = 0 curves C_y, C_z, C_rx: a \"2d\" file gives them directly, a bivariate model its \
 beta = 0 curves (costa2d1d also |C_x(-90 deg, 0)|; a 2d file has none); a \"cosine\" file is \
-refused by them. `skewwind formulations` says what each formulation takes";
+refused by them. `skewwind formulations` says what each formulation takes"
+    };
+}
+
+/// [`models_help!`] as a constant.
+pub const MODELS_HELP: &str = models_help!();
+
+const CONVENTION_HELP: &str = "Sign convention of the flutter derivatives: thesis (the Ls \
+components f_y, f_z, m_rx and Delta_y, Delta_z, Delta_rx), scanlan (D = f_y, L = f_z, M = -m_rx, \
+p = Delta_y, h = Delta_z, alpha = -Delta_rx, tied to the girder axes at every beta), \
+scanlan-wind (as scanlan for |beta| <= 90 deg; beyond, the axes turn 180 deg about z so drag \
+stays along the wind: P5, P6, H2, H3, H5, H6, A1, A4 change sign there; a symmetric model \
+then gives the same derivatives at beta and 180 - beta)";
 
 const STRICT_HELP: &str = "Make a point outside the model's data domain an error (exit 2) \
 instead of a flag and a warning";
@@ -59,7 +78,9 @@ instead of a flag and a warning";
 const DATA_HELP: &str = "The data: a folder in the thesis' rig layout (table13_angles.csv … \
 table19_crz.csv) or a point file, a CSV with the header beta_deg,theta_deg,Cx,Cy,Cz,Crx,Cry,Crz \
 (β in [0°, 90°] and θ in degrees, coefficients in Ls normalised as eq 206; other columns are \
-ignored). Default: the shipped Tables 13-19, compiled into the binary";
+ignored), or a normal-wind point file with the header theta_deg,C_D,C_L,C_M,D,B (wind-axis \
+coefficients at the angle of attack, drag normalised by the deck depth D, moment nose-up; \
+converted to Ls at beta = 0 with C_y = (D/B) C_D; run skewwind with --b B). Default: the shipped Tables 13-19, compiled into the binary";
 
 /// The sub-commands.
 #[derive(Debug, Subcommand)]
@@ -124,11 +145,7 @@ pub enum Command {
         /// Section height H (m) (normalises drag in the formulations that use it).
         #[arg(long, default_value_t = DEFAULT_H)]
         h: f64,
-        /// Sign convention of the flutter derivatives: thesis (the Ls components), scanlan
-        /// (D = f_y, L = f_z, M = -m_rx, α = -Δ_rx, tied to the girder axes), scanlan-wind
-        /// (as scanlan, but beyond |β| = 90° the axes turn 180° about z so drag stays along
-        /// the wind: P5, P6, H2, H3, H5, H6, A1, A4 change sign there).
-        #[arg(long, value_enum, default_value_t = Convention::Thesis)]
+        #[arg(long, value_enum, default_value_t = Convention::Thesis, help = CONVENTION_HELP)]
         convention: Convention,
         /// Output format.
         #[arg(long, value_enum, default_value_t = MatricesFormat::Json)]
@@ -200,8 +217,7 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = TableFormat::Text)]
         format: TableFormat,
-        /// Sign convention of the derivatives.
-        #[arg(long, value_enum, default_value_t = Convention::Thesis)]
+        #[arg(long, value_enum, default_value_t = Convention::Thesis, help = CONVENTION_HELP)]
         convention: Convention,
         #[arg(long, help = STRICT_HELP)]
         strict: bool,
@@ -217,9 +233,8 @@ pub enum Command {
     /// and relative differences, over beta = 0 ... 180 deg and the given theta.
     #[command(allow_negative_numbers = true)]
     Compare {
-        /// Coefficient files or built-in model names, comma-separated or repeated (default:
-        /// the golden tables' two).
-        #[arg(long, value_delimiter = ',', default_values = crate::compare::DEFAULT_MODELS)]
+        #[arg(long, value_delimiter = ',', default_values = crate::compare::DEFAULT_MODELS,
+              help = concat!(models_help!(), "; comma-separated or repeated (default: the golden tables' two)"))]
         coefficients: Vec<String>,
         /// Formulation ids, comma-separated or repeated; the first is the reference
         /// (`skewwind formulations` lists them).
@@ -228,7 +243,7 @@ pub enum Command {
         /// Inclinations θ (deg), comma-separated, each in ]−90°, 90°[.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = crate::compare::THETA_GRID_DEG)]
         theta: Vec<f64>,
-        /// β step (deg) of the grid 0° … 180°.
+        /// β step (deg) of the grid 0° … 180°; the grid stops at the last step ≤ 180°.
         #[arg(long, default_value_t = crate::compare::BETA_STEP_DEG)]
         beta_step: f64,
         /// Mean wind speed U (m/s).
@@ -278,8 +293,7 @@ pub enum Command {
         /// Which table.
         #[arg(value_enum)]
         table: Table,
-        /// Coefficient file or built-in model name (a-b-gw only).
-        #[arg(long, default_value = "example")]
+        #[arg(long, default_value = "example", help = concat!(models_help!(), " (used by the a-b-gw table only)"))]
         coefficients: String,
         /// Formulation id.
         #[arg(long, default_value = formulation::DEFAULT_ID)]

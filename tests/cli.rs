@@ -686,3 +686,59 @@ fn compare_takes_the_approaches() {
         assert_eq!(r0[col(&format!("{id}.jacobian.diff"))], "0", "{id}");
     }
 }
+
+/// Help texts tell the truth: every command that takes `--coefficients` lists every
+/// built-in model, `matrices --format` offers only formats that work, and the β-step
+/// options state where their grid stops.
+#[test]
+fn help_texts_list_what_works() {
+    for cmd in [
+        "matrices",
+        "flutter",
+        "table",
+        "compare",
+        "approaches",
+        "nonlinearity",
+        "response",
+    ] {
+        let (code, out, _) = run(&[cmd, "--help"]);
+        assert_eq!(code, 0, "{cmd}");
+        assert!(out.contains("--coefficients"), "{cmd}");
+        for name in skewwind::coefficients::builtin::NAMES {
+            assert!(out.contains(name), "{cmd} --help does not list {name}");
+        }
+    }
+    let (_, out, _) = run(&["matrices", "--help"]);
+    let formats: Vec<&str> = out
+        .lines()
+        .skip_while(|l| !l.contains("--format"))
+        .take_while(|l| !l.trim_start().starts_with("--strict"))
+        .filter_map(|l| l.trim().strip_prefix("- "))
+        .map(|l| l.split(':').next().unwrap().trim())
+        .collect();
+    assert_eq!(formats, ["json", "csv"], "{out}");
+    for f in formats {
+        let (code, _, err) = run(&[
+            "matrices",
+            "--beta",
+            "10",
+            "--theta",
+            "1",
+            "--u",
+            "20",
+            "--coefficients",
+            "example",
+            "--format",
+            f,
+        ]);
+        assert_eq!(code, 0, "{f}: {err}");
+    }
+    for cmd in ["flutter", "compare"] {
+        let (_, out, _) = run(&[cmd, "--help"]);
+        assert!(out.contains("the last step ≤ 180°"), "{cmd}: {out}");
+    }
+    let (_, out, _) = run(&["matrices", "--help"]);
+    for c in ["thesis", "scanlan", "scanlan-wind", "k²", "Ls", "B²"] {
+        assert!(out.contains(c), "{c}");
+    }
+}

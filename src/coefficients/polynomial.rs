@@ -28,6 +28,9 @@ use serde_json::Value;
 
 /// The example model shipped with skewwind (`data/coefficients/example.json`).
 pub const EXAMPLE_JSON: &str = include_str!("../../data/coefficients/example.json");
+/// The shipped `example-deck` file: a closed-box deck realistic under skewwind's
+/// normalisation (B for forces, B² for moments; `data/coefficients/README.md`).
+pub const EXAMPLE_DECK_JSON: &str = include_str!("../../data/coefficients/example-deck.json");
 
 /// One term $`c\,\beta^i\theta^j`$.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,6 +70,11 @@ impl Polynomial {
     /// The shipped example model.
     pub fn example() -> Result<Self> {
         Self::from_json_str(EXAMPLE_JSON, "example")
+    }
+
+    /// The `example-deck` model ([`EXAMPLE_DECK_JSON`]).
+    pub fn example_deck() -> Result<Self> {
+        Self::from_json_str(EXAMPLE_DECK_JSON, "example-deck")
     }
 
     /// Read a coefficient file.

@@ -30,7 +30,8 @@
 //! Gw coefficients $`C_{Xu}, C_{Zw}, C_{rYv}`$ at (β, α), with the drag normalised by H,
 //! $`C_D = (B/H)\,C_{Xu}`$ (eq. 4's normalisation; [`crate::setting::Section::h`]). H cancels
 //! in every force and matrix (it enters only as $`HC_D`$). A D-normalised drag (a
-//! textbook $`C_D(D)`$) is not an input here.
+//! textbook $`C_D(D)`$) is not an input here: it is converted once, where the data enter
+//! ([`crate::windtunnel::from_depth_normalised`], the normal-wind point file of `fit`).
 //!
 //! **Printed linear forms**: eq. (22) ($`A_{b}`$), eq. (39) ($`A_\Delta`$, $`A_{\dot\Delta}`$), and
 //! their intermediate linearisations eqs 18–21 and 34–37. The flutter derivatives are those

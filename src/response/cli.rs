@@ -42,8 +42,7 @@ pub struct ResponseArgs {
     /// Buffeting formulation id (`skewwind formulations`).
     #[arg(long, default_value = formulation::DEFAULT_ID)]
     pub formulation: String,
-    /// Coefficient file or built-in model.
-    #[arg(long, default_value = "bjornafjord-constrained")]
+    #[arg(long, default_value = "bjornafjord-constrained", help = crate::cli::MODELS_HELP)]
     pub coefficients: String,
     /// Self-excited forces: none, 6dof, or `3dof-<formulation>` (3dof-costa, 3dof-zhu, …).
     #[arg(long, default_value = "6dof")]

@@ -564,6 +564,44 @@ pub const POINT_COLUMNS: [&str; 8] = [
     "Crz",
 ];
 
+/// The header of a normal-wind point file in the textbook (and wawi) normalisation
+/// ([`from_depth_normalised`]): θ, drag on the deck depth, lift and moment on B, and the
+/// two reference lengths (m) of each row.
+pub const NORMAL_WIND_COLUMNS: [&str; 6] = ["theta_deg", "C_D", "C_L", "C_M", "D", "B"];
+
+/// The one conversion from the textbook normal-wind coefficients to skewwind's model
+/// coefficients. A normal-wind section test gives wind-axis coefficients at the angle of
+/// attack θ (the mean wind's inclination, β = 0): drag normalised by the deck depth
+/// $`D`$, lift by $`B`$, moment by $`B^2`$, in the Scanlan signs (lift up, moment nose-up:
+/// $`C_M = C_{rYv}`$ at β = 0, as in [`crate::formulation::normal::classic_normal_wind`]).
+/// They are the Gw coefficients of eq. (4) with the drag renormalised by B, turned into the
+/// body axes Ls of eq. (206) by $`T_{LsGw}(0, \theta)`$ (eq. 49 at β = 0):
+/// ```math
+/// C_{Gw} = \Bigl[\tfrac{D}{B}C_D,\ 0,\ C_L,\ 0,\ C_M,\ 0\Bigr]^T,\qquad
+/// C_y = \cos\theta\,\tfrac{D}{B}C_D - \sin\theta\,C_L,\quad
+/// C_z = \sin\theta\,\tfrac{D}{B}C_D + \cos\theta\,C_L,\quad
+/// C_{rx} = -C_M,\quad C_x = C_{ry} = C_{rz} = 0 .
+/// ```
+/// The result is normalised by this `b`: run skewwind with `--b` equal to it. Returns
+/// [`COMPONENTS`]-ordered values. This is the only place a depth-normalised drag enters
+/// skewwind (the `normal` formulation's own H normalisation cancels: eq. 4).
+pub fn from_depth_normalised(
+    theta: f64,
+    (cd, cl, cm): (f64, f64, f64),
+    d: f64,
+    b: f64,
+) -> Result<[f64; 6]> {
+    if !(d.is_finite() && d > 0.0 && b.is_finite() && b > 0.0) {
+        return Err(Error::Invalid(format!(
+            "reference lengths D = {d} m and B = {b} m must be positive"
+        )));
+    }
+    let t = crate::frames::t_ls_gw(0.0, theta);
+    let f = t * nalgebra::Vector3::new(cd * d / b, 0.0, cl);
+    let m = t * nalgebra::Vector3::new(0.0, cm, 0.0);
+    Ok([f[0], f[1], f[2], m[0], m[1], m[2]])
+}
+
 /// Two points closer than this in both angles (deg) are the same point.
 const SAME_POINT_DEG: f64 = 1e-9;
 
@@ -576,6 +614,14 @@ pub type PointColumns = (Vec<(f64, f64)>, Vec<usize>, [Vec<Measured>; 6]);
 /// then one row per point. Other columns are ignored. Every cell must be a finite number
 /// and no point may appear twice; the errors name the file, the line and the column.
 pub fn parse_points(text: &str, path: &str) -> Result<PointColumns> {
+    let header = text
+        .lines()
+        .map(|l| l.trim())
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+        .unwrap_or("");
+    if header.split(',').any(|c| c.trim() == "C_D") {
+        return parse_normal_wind_points(text, path);
+    }
     let mut points: Vec<(f64, f64)> = Vec::new();
     let mut lines = Vec::new();
     let mut values: [Vec<Measured>; 6] = Default::default();
@@ -623,6 +669,63 @@ pub fn parse_points(text: &str, path: &str) -> Result<PointColumns> {
         }
         degrees.push((beta, theta));
         points.push((beta.to_radians(), theta.to_radians()));
+        lines.push(row.line);
+    }
+    Ok((points, lines, values))
+}
+
+/// Parse a normal-wind point file ([`NORMAL_WIND_COLUMNS`]): `#` comment lines, a header,
+/// one row per θ, converted by [`from_depth_normalised`] to Ls points at β = 0 (whose
+/// C_x, C_ry, C_rz are zero by symmetry). Every row must give the same B; the errors name
+/// the file, the line and the column.
+pub fn parse_normal_wind_points(text: &str, path: &str) -> Result<PointColumns> {
+    let mut points: Vec<(f64, f64)> = Vec::new();
+    let mut lines = Vec::new();
+    let mut values: [Vec<Measured>; 6] = Default::default();
+    let mut b_first: Option<f64> = None;
+    for row in rows(text, path, &NORMAL_WIND_COLUMNS)? {
+        let theta = num(path, &row, "theta_deg")?;
+        if theta.abs() >= 90.0 {
+            return Err(data_err(
+                path,
+                Some(row.line),
+                Some("theta_deg"),
+                format!("θ = {theta}° is outside ]-90°, 90°["),
+            ));
+        }
+        if let Some(n) = points
+            .iter()
+            .position(|&(_, t)| (t.to_degrees() - theta).abs() <= SAME_POINT_DEG)
+        {
+            return Err(data_err(
+                path,
+                Some(row.line),
+                Some("theta_deg"),
+                format!("duplicate θ = {theta}°: line {} has it already", lines[n]),
+            ));
+        }
+        let [cd, cl, cm, d, b] = ["C_D", "C_L", "C_M", "D", "B"].map(|c| num(path, &row, c));
+        let (cd, cl, cm, d, b) = (cd?, cl?, cm?, d?, b?);
+        if let Some(b0) = b_first {
+            if b != b0 {
+                return Err(data_err(
+                    path,
+                    Some(row.line),
+                    Some("B"),
+                    format!("B = {b} m differs from the first row's {b0} m: one file, one B"),
+                ));
+            }
+        }
+        b_first = Some(b);
+        let c = from_depth_normalised(theta.to_radians(), (cd, cl, cm), d, b)
+            .map_err(|e| data_err(path, Some(row.line), Some("D, B"), e.to_string()))?;
+        for (k, v) in values.iter_mut().enumerate() {
+            v.push(Measured {
+                value: c[k],
+                forced_zero: matches!(k, 0 | 4 | 5),
+            });
+        }
+        points.push((0.0, theta.to_radians()));
         lines.push(row.line);
     }
     Ok((points, lines, values))
