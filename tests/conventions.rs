@@ -128,3 +128,75 @@ fn depth_normalised_drag_converts_in_one_place() {
     }
     assert!(windtunnel::from_depth_normalised(0.0, (1.0, 0.0, 0.0), 0.0, 31.0).is_err());
 }
+
+/// The flutter header's dropped-coupling note is measured, not asserted: the library's
+/// `dropped_coupling` equals the largest left-out entry of the record's full matrices,
+/// turned to Ls here by hand and made k-free as eqs 107–108 make the kept ones; and on the
+/// fits at β = 45° the lift per rotation about the girder's y axis is of the size of the
+/// lift per torsion (the finding of the conventions issue).
+#[test]
+fn the_dropped_couplings_are_measured() {
+    use skewwind::formulation::scanlan::dropped_coupling;
+    use skewwind::formulation::Setting;
+    use skewwind::frames::MeanWind;
+    let model = coefficients::load("bjornafjord-constrained").unwrap();
+    let f = by_id("costa3d").unwrap();
+    let p = Point::new(45.0, 2.0, 30.0);
+    let rec = record::point(f, model.as_ref(), &p).unwrap();
+    let st = Setting {
+        wind: MeanWind::from_degrees(45.0, 2.0, 30.0).unwrap(),
+        section: skewwind::formulation::Section::default(),
+        model: model.as_ref(),
+    };
+    let d = dropped_coupling(&f.linearise(&st).unwrap(), &st);
+    // By hand: A_Ls = T A_Gw Tᵀ blockwise, T = T_LsGw(β, θ).
+    let t = st.wind.t_ls_gw();
+    let to_ls = |a: &Vec<Vec<f64>>| {
+        let mut out = [[0.0; 6]; 6];
+        for (r, row) in out.iter_mut().enumerate() {
+            for (c, v) in row.iter_mut().enumerate() {
+                let (br, bc) = (r / 3 * 3, c / 3 * 3);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        *v += t[(r % 3, i)] * a[br + i][bc + j] * t[(c % 3, j)];
+                    }
+                }
+            }
+        }
+        out
+    };
+    let ad = to_ls(rec.A_delta_Gw_jacobian.as_ref().unwrap());
+    let add = to_ls(rec.A_deltadot_Gw_jacobian.as_ref().unwrap());
+    let (b, q, qv) = (rec.B, 0.5 * rec.rho * rec.U * rec.U, 0.5 * rec.rho * rec.U);
+    let kept = |i: usize| (1..=3).contains(&i);
+    let (mut worst, mut kept_max) = (0.0f64, 0.0f64);
+    for r in 0..6 {
+        for c in 0..6 {
+            let n = (r >= 3) as i32 + (c >= 3) as i32;
+            for v in [ad[r][c] / (q * b.powi(n)), add[r][c] / (qv * b.powi(n + 1))] {
+                if kept(r) && kept(c) {
+                    kept_max = kept_max.max(v.abs());
+                } else {
+                    worst = worst.max(v.abs());
+                }
+            }
+        }
+    }
+    assert!(
+        (d.value.abs() - worst).abs() < 1e-9 * worst,
+        "{d:?} vs {worst}"
+    );
+    assert!((d.kept - kept_max).abs() < 1e-9 * kept_max);
+    // The kept maximum is the largest |derivative| of the record.
+    let fd = rec.flutter_derivatives.unwrap();
+    let largest = fd.values().fold(0.0f64, |m, x| m.max(x.jacobian.abs()));
+    assert!((largest - kept_max).abs() < 1e-9 * kept_max);
+    // Lift per rotation about y vs lift per torsion (k²H3*), both k-free.
+    let lift_ry = ad[2][4] / (q * b);
+    let h3 = fd["H3"].jacobian;
+    assert!(
+        (0.5..2.0).contains(&(lift_ry.abs() / h3.abs())),
+        "{lift_ry} vs {h3}"
+    );
+    assert!(d.ratio() > 0.5, "{d:?}");
+}

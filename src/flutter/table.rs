@@ -1,10 +1,13 @@
 //! Flutter-derivative tables over β at one θ, for any formulation (what `skewwind flutter`
 //! prints and the golden flutter tables pin).
 
-use super::derivatives::{derivatives_jacobian, derivatives_printed};
+use super::derivatives::derivatives_printed;
 use crate::coefficients::{Coverage, DynModel};
 use crate::error::{Error, Result};
-use crate::formulation::scanlan::{scaled_name, Convention, FlutterDerivatives, K_SCALING, NAMES};
+use crate::formulation::scanlan::{
+    dropped_coupling, from_linearisation, scaled_name, Convention, DroppedCoupling,
+    FlutterDerivatives, K_SCALING, NAMES,
+};
 use crate::formulation::{DynFormulation, SelfExcited};
 use crate::frames::MeanWind;
 use crate::numfmt::sig10;
@@ -47,6 +50,8 @@ pub struct Row {
     pub flags: Vec<(&'static str, String)>,
     /// Whether (β, θ) is inside the model's data domain; `None` without a domain.
     pub in_data_domain: Option<bool>,
+    /// The largest coupling the 18 derivatives leave out here.
+    pub dropped: DroppedCoupling,
 }
 
 /// A flutter table: its rows and what was left out, with the reasons.
@@ -100,9 +105,11 @@ pub fn rows(
         if let Some(why) = printed.reason() {
             out.closed_form_note = Some(why);
         }
+        let lin = f.linearise(&st)?;
         out.rows.push(Row {
             beta_deg,
-            jacobian: derivatives_jacobian(f, &st)?.in_convention(conv, st.wind.beta()),
+            dropped: dropped_coupling(&lin, &st),
+            jacobian: from_linearisation(&lin, &st).in_convention(conv, st.wind.beta()),
             closed_form: printed
                 .printed()
                 .map(|d| d.in_convention(conv, st.wind.beta())),
@@ -192,6 +199,10 @@ pub fn table(
                     let mut o = serde_json::Map::new();
                     o.insert("beta_deg".into(), serde_json::json!(r.beta_deg));
                     o.insert("in_data_domain".into(), serde_json::json!(r.in_data_domain));
+                    o.insert(
+                        "dropped_coupling".into(),
+                        serde_json::json!({"entry": r.dropped.name, "value": r.dropped.value, "ratio_to_largest_kept": r.dropped.ratio()}),
+                    );
                     for (i, n) in NAMES.iter().enumerate() {
                         o.insert(
                             (*n).into(),
@@ -250,6 +261,7 @@ pub fn table(
                     info.equations.force,
                     conv = conv.label(),
                 ));
+                out.push_str(&dropped_line(rows));
                 let outside = grouped(table.outside.iter().map(|(b, why)| (*b, why.as_str())));
                 for (bs, why) in outside {
                     out.push_str(&format!(
@@ -312,6 +324,38 @@ pub fn table(
             Ok(out)
         }
     }
+}
+
+/// The header line on the couplings the 18 derivatives drop: the largest over the rows,
+/// relative to the largest kept derivative at its β ([`DroppedCoupling`]); 3 significant
+/// digits (platform-stable).
+fn dropped_line(rows: &[Row]) -> String {
+    let worst = rows
+        .iter()
+        .filter(|r| r.dropped.kept > 0.0)
+        .max_by(|a, b| a.dropped.ratio().total_cmp(&b.dropped.ratio()));
+    match worst {
+        Some(r) if r.dropped.ratio() > 1e-9 => format!(
+            "# dropped couplings: the 18 derivatives keep Ls rows and columns y, z, rx only; the largest \
+             left-out k-free entry is {} = {} at beta = {} deg, {} x the largest kept one there \
+             (`skewwind matrices` gives the full 6x6 matrices)\n",
+            r.dropped.name,
+            sig3(r.dropped.value),
+            fmt_deg(r.beta_deg),
+            sig3(r.dropped.ratio()),
+        ),
+        _ => "# dropped couplings: none (every motion-dependent term is in the 18 derivatives)\n"
+            .to_string(),
+    }
+}
+
+fn sig3(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    let p = (2 - e).max(0) as usize;
+    format!("{x:.p$}")
 }
 
 /// θ values of the golden flutter tables (deg).

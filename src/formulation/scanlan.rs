@@ -304,3 +304,68 @@ pub fn from_linearisation(lin: &Linearisation, s: &Setting) -> FlutterDerivative
     let add = to_ls(&lin.a_deltadot, &s.wind);
     extract(&ad, &add, s.section, s.wind.u())
 }
+
+/// The largest motion-dependent coupling that the 18-derivative layout of eqs 107–108
+/// leaves out, against the largest it keeps, at one mean wind.
+///
+/// Under a skew wind the Ls matrices $`A_{\Delta,Ls}`$ and $`A_{\dot\Delta,Ls}`$ are full:
+/// the loads $`f_x, m_{ry}, m_{rz}`$ respond to motion, and $`f_y, f_z, m_{rx}`$ respond to
+/// $`\Delta_x, \Delta_{ry}, \Delta_{rz}`$ and their rates; the table keeps only the rows and
+/// columns $`y, z, r_x`$. Each entry is made k-free as eqs 107–108 make the kept ones:
+/// ```math
+/// \hat A_\Delta[r,c] = \frac{A_\Delta[r,c]}{\tfrac12\rho U^2B^{m_r+m_c}},\qquad
+/// \hat A_{\dot\Delta}[r,c] = \frac{A_{\dot\Delta}[r,c]}{\tfrac12\rho U B^{1+m_r+m_c}},
+/// ```
+/// $`m_r = 1`$ for a moment row, $`m_c = 1`$ for a rotation column (so $`\hat A_\Delta[y,y] = k^2P_4^*`$,
+/// $`\hat A_{\dot\Delta}[r_x,r_x] = kA_2^*`$, …).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DroppedCoupling {
+    /// The largest left-out entry, e.g. `k2(z,ry)` (displacement) or `k(x,y)` (rate),
+    /// Ls row then column.
+    pub name: String,
+    /// Its k-free value.
+    pub value: f64,
+    /// The largest kept k-free value (the largest |derivative|).
+    pub kept: f64,
+}
+
+impl DroppedCoupling {
+    /// |dropped| / |largest kept| (∞ when nothing is kept).
+    pub fn ratio(&self) -> f64 {
+        self.value.abs() / self.kept.abs()
+    }
+}
+
+/// [`DroppedCoupling`] of a linearisation at `s`.
+pub fn dropped_coupling(lin: &Linearisation, s: &Setting) -> DroppedCoupling {
+    const AXES: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
+    let kept_axis = |i: usize| matches!(i, Y | Z | RX);
+    let ad = to_ls(&lin.a_delta, &s.wind);
+    let add = to_ls(&lin.a_deltadot, &s.wind);
+    let (b, u, half_rho) = (s.section.b(), s.wind.u(), 0.5 * s.section.rho());
+    let mut best = DroppedCoupling {
+        name: String::new(),
+        value: 0.0,
+        kept: 0.0,
+    };
+    for (rate, m) in [(false, &ad), (true, &add)] {
+        for r in 0..6 {
+            for c in 0..6 {
+                let n = (r >= 3) as i32 + (c >= 3) as i32;
+                let v = if rate {
+                    m[(r, c)] / (half_rho * u * b.powi(1 + n))
+                } else {
+                    m[(r, c)] / (half_rho * u * u * b.powi(n))
+                };
+                if kept_axis(r) && kept_axis(c) {
+                    best.kept = best.kept.max(v.abs());
+                } else if v.abs() > best.value.abs() {
+                    best.value = v;
+                    best.name =
+                        format!("{}({},{})", if rate { "k" } else { "k2" }, AXES[r], AXES[c]);
+                }
+            }
+        }
+    }
+    best
+}
