@@ -42,7 +42,7 @@ fn record_grid(c: &mut Criterion) {
             let r = grid(f, model.as_ref(), black_box(&pts));
             r.into_iter()
                 .map(|m| serde_json::to_value(m.expect("valid point")).expect("json"))
-                .count()
+                .collect::<Vec<_>>()
         })
     });
     g.finish();
