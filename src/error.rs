@@ -173,6 +173,17 @@ pub enum BridgeError {
     /// Invalid command-line input.
     #[error("invalid argument: {0}")]
     Argument(String),
+    /// A bridge model file (`data/bridge/bjornafjord.json` or `--model FILE`) is malformed:
+    /// the file and the offending field (a dotted path such as `geometry.span`).
+    #[error("bridge model `{file}`: field `{field}`: {reason}")]
+    ModelFile {
+        /// Model file path (or `<embedded> data/bridge/bjornafjord.json`).
+        file: String,
+        /// Dotted path of the field.
+        field: String,
+        /// What was wrong.
+        reason: String,
+    },
 }
 
 impl BridgeError {

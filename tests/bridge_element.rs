@@ -551,7 +551,7 @@ fn mass_labels_mx_my_mz_are_kept_apart() {
 
 #[test]
 fn properties_shear_centre_enters_as_the_centroid_offset() {
-    // data/bridge/properties.json gives the shear centre relative to the centroid (the
+    // data/bridge/bjornafjord.json gives the shear centre relative to the centroid (the
     // thesis' where-clause below eq. 188); BeamSection takes the centroid relative to the
     // shear centre, and m_theta about the shear centre
     use skewwind::bridge::BridgeProperties;

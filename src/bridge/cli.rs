@@ -7,11 +7,10 @@ use serde::Serialize;
 use super::assembly::{BridgeModel, ModelOptions, Supports};
 use super::calibrate::{calibrate, result_json, CalibrationConfig};
 use super::error::BridgeError;
-use super::geometry::GeometryParams;
 use super::hydro::PontoonHydro;
 use super::modal::Modes;
-use super::properties::BridgeProperties;
-use super::reference::{compare, Comparison, Reference, DEFAULT_CLUSTERS};
+use super::model_file::{BridgeModelFile, ModelReference};
+use super::reference::{compare, Comparison};
 
 /// `skewwind bridge` arguments.
 #[derive(Debug, Clone, Args)]
@@ -22,9 +21,15 @@ pub struct BridgeArgs {
 }
 
 /// Options shared by the model-building subcommands.
-#[derive(Debug, Clone, Args)]
+#[derive(Debug, Clone, Default, Args)]
 pub struct ModelArgs {
-    /// Added-mass JSON file (default: the calibrated data/bridge/added_mass_calibrated.json, embedded)
+    /// Bridge model file (JSON, schema skewwind-bridge-model version 1; see
+    /// data/bridge/README.md). Default: the shipped Bjørnafjord model
+    /// data/bridge/bjornafjord.json, embedded
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<String>,
+    /// Added-mass JSON file replacing the model file's `hydro` (default: the model's; for
+    /// the shipped model the calibrated data/bridge/added_mass_calibrated.json)
     #[arg(long)]
     pub added_mass: Option<String>,
     /// Use the thesis' 1e15 end springs instead of eliminating the end DOFs
@@ -49,18 +54,24 @@ pub enum Format {
 /// The bridge subcommands.
 #[derive(Debug, Clone, Subcommand)]
 pub enum BridgeCommand {
-    /// Natural periods, dominant DOF, MAC and frequency error vs the reference
+    /// Natural periods, dominant DOF and, when the model file gives a reference, the
+    /// paired reference mode, frequency error and MAC, flagging |error| > 5 % or MAC < 0.8
     Modes {
         /// Number of modes
         #[arg(long, default_value_t = 100)]
         n: usize,
-        /// Output format
+        /// Output format: text (table with a column legend), csv or json (labelled)
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
+        /// Export the girder mode shapes (mass-normalised, girder local axes, all six
+        /// DOFs per girder node): json adds a labelled `shapes` object; csv prints one row
+        /// per mode and girder node instead of the table (not with text)
+        #[arg(long)]
+        shapes: bool,
         #[command(flatten)]
         model: ModelArgs,
     },
-    /// SVG mode shapes in plan (XY) and elevation (XZ), like thesis Fig. 20
+    /// SVG mode shapes in plan (XY), elevation (XZ) and girder torsion, like thesis Fig. 20
     PlotModes {
         /// Output directory
         #[arg(long)]
@@ -78,11 +89,21 @@ pub enum BridgeCommand {
         #[command(flatten)]
         model: ModelArgs,
     },
-    /// Identify the constant pontoon added mass from the reference frequencies (slow: one dense eigen-solution per evaluation)
+    /// Identify the constant pontoon added mass from the model file's reference
+    /// frequencies (slow: one dense eigen-solution per evaluation)
     Calibrate {
-        /// Output data file
-        #[arg(long, default_value = "data/bridge/added_mass_calibrated.json")]
+        /// Output data file (required; an existing file is replaced only with
+        /// --overwrite, so the shipped data are never overwritten silently)
+        #[arg(long)]
         out: String,
+        /// Replace --out if it exists
+        #[arg(long)]
+        overwrite: bool,
+        /// Bridge model file whose geometry, properties and reference are used (default:
+        /// the shipped Bjørnafjord model); its `hydro` is ignored (the fit starts from
+        /// the default initial added mass)
+        #[arg(long, value_name = "FILE")]
+        model: Option<String>,
         /// Number of reference modes in the objective
         #[arg(long, default_value_t = 40)]
         n_fit: usize,
@@ -107,24 +128,33 @@ pub enum FitModes {
     Even,
 }
 
-/// Build the model from the CLI options.
-pub fn build_model(args: &ModelArgs) -> Result<BridgeModel, BridgeError> {
-    let props = BridgeProperties::thesis()?;
+/// The model file of `--model` (or the shipped Bjørnafjord model).
+pub fn load_model_file(path: Option<&str>) -> Result<BridgeModelFile, BridgeError> {
+    match path {
+        Some(p) => BridgeModelFile::from_path(p),
+        None => BridgeModelFile::bjornafjord(),
+    }
+}
+
+/// Build the model of `file` with the CLI options (`--added-mass`, `--springs`,
+/// `--axial-force`).
+pub fn build_model_from(
+    file: &BridgeModelFile,
+    args: &ModelArgs,
+) -> Result<BridgeModel, BridgeError> {
     let hydro = match &args.added_mass {
         Some(p) => PontoonHydro::from_path(p)?,
-        None => PontoonHydro::calibrated()?,
+        None => file.hydro.clone(),
     };
     if !args.axial_force.is_finite() {
         return Err(BridgeError::Argument("axial force must be finite".into()));
     }
     let supports = if args.springs {
-        Supports::Springs(props.supports.spring_stiffness)
+        Supports::Springs(file.properties.supports.spring_stiffness)
     } else {
         Supports::Eliminated
     };
-    BridgeModel::build(
-        &GeometryParams::default(),
-        props,
+    file.build_with(
         hydro,
         ModelOptions {
             girder_axial_force: args.axial_force,
@@ -132,6 +162,18 @@ pub fn build_model(args: &ModelArgs) -> Result<BridgeModel, BridgeError> {
         },
     )
 }
+
+/// Build the model from the CLI options.
+pub fn build_model(args: &ModelArgs) -> Result<BridgeModel, BridgeError> {
+    build_model_from(&load_model_file(args.model.as_deref())?, args)
+}
+
+/// A mode whose frequency misses its reference by more than this (relative) is flagged `f`.
+pub const FLAG_REL_ERROR: f64 = 0.05;
+/// A mode whose MAC with its reference is below this is flagged `mac` (for a clustered
+/// mode: its reference mode's MAC with the model cluster subspace, since individual MACs
+/// inside a near-degenerate cluster depend on the basis).
+pub const FLAG_MAC: f64 = 0.8;
 
 /// One row of the modes report.
 #[derive(Debug, Clone, Serialize)]
@@ -154,38 +196,81 @@ pub struct ModeRow {
     pub mac: Option<f64>,
     /// For clustered modes: MAC of the reference mode with the model cluster subspace.
     pub subspace_mac: Option<f64>,
+    /// `f` if $`|f/f_{ref} - 1| >`$ [`FLAG_REL_ERROR`], `mac` if the MAC (the subspace MAC
+    /// for a clustered mode) is below [`FLAG_MAC`]; empty without a reference.
+    pub flags: Vec<String>,
 }
 
-/// Compute the modes and their comparison with the reference: `(modes, comparison, rows)`.
-pub fn modes_table(
+/// The modes of a model and, if a reference is given, their comparison with it.
+#[derive(Debug, Clone)]
+pub struct ModesReport {
+    /// The computed modes (at least as many as rows; more when the pairing needs a pool).
+    pub modes: Modes,
+    /// The comparison with the reference, if any.
+    pub comparison: Option<Comparison>,
+    /// One row per reported mode.
+    pub rows: Vec<ModeRow>,
+}
+
+/// The flags of one paired row (see [`ModeRow::flags`]).
+pub fn row_flags(
+    rel_error: Option<f64>,
+    mac: Option<f64>,
+    subspace_mac: Option<f64>,
+) -> Vec<String> {
+    let mut f = Vec::new();
+    if rel_error.is_some_and(|e| e.abs() > FLAG_REL_ERROR) {
+        f.push("f".to_string());
+    }
+    if subspace_mac.or(mac).is_some_and(|m| m < FLAG_MAC) {
+        f.push("mac".to_string());
+    }
+    f
+}
+
+/// The first `n` modes of `model` and, when `reference` is given, their pairing with it
+/// (MAC on the girder translations, clusters by subspace MAC; [`compare`]).
+pub fn modes_report(
     model: &BridgeModel,
     n: usize,
-) -> Result<(Modes, Comparison, Vec<ModeRow>), BridgeError> {
+    reference: Option<&ModelReference>,
+) -> Result<ModesReport, BridgeError> {
     if n == 0 {
         return Err(BridgeError::Argument("--n must be at least 1".into()));
     }
-    let reference = Reference::embedded()?;
-    // compare at least through the end of any cluster that starts within the
-    // first n modes, so that a cluster is never cut in two
-    let cluster_end = DEFAULT_CLUSTERS
-        .iter()
-        .filter(|c| c.0 <= n)
-        .map(|c| c.1)
-        .max()
-        .unwrap_or(0);
-    let n_ref = n.max(cluster_end).min(reference.frequencies.len());
-    let pool = (n.max(n_ref) + 20).min(model.free_dofs.len());
     if n > model.free_dofs.len() {
         return Err(BridgeError::TooManyModes {
             requested: n,
             available: model.free_dofs.len(),
         });
     }
-    let modes = model.modes(pool)?;
-    let cmp = compare(model, &modes, &reference, n_ref, DEFAULT_CLUSTERS)?;
+    let (modes, cmp) = match reference {
+        None => (model.modes(n)?, None),
+        Some(r) => {
+            // compare at least through the end of any cluster that starts within the
+            // first n modes, so that a cluster is never cut in two
+            let cluster_end = r
+                .clusters
+                .iter()
+                .filter(|c| c.0 <= n)
+                .map(|c| c.1)
+                .max()
+                .unwrap_or(0);
+            let n_ref = n.max(cluster_end).min(r.data.frequencies.len());
+            let pool = (n.max(n_ref) + 20).min(model.free_dofs.len());
+            let modes = model.modes(pool)?;
+            let cmp = compare(model, &modes, &r.data, n_ref, &r.clusters)?;
+            (modes, Some(cmp))
+        }
+    };
     let rows = (0..n)
         .map(|k| {
-            let p = cmp.pairs.iter().find(|p| p.model == k + 1);
+            let p = cmp
+                .as_ref()
+                .and_then(|c| c.pairs.iter().find(|p| p.model == k + 1));
+            let rel_error = p.map(|p| p.rel_error);
+            let mac = p.map(|p| p.mac);
+            let subspace_mac = p.and_then(|p| p.subspace_projection);
             ModeRow {
                 mode: k + 1,
                 frequency_hz: modes.frequency_hz(k),
@@ -193,74 +278,299 @@ pub fn modes_table(
                 dominant_dof: model.dominant_dof(&modes, k).to_string(),
                 reference_mode: p.map(|p| p.reference),
                 reference_frequency_hz: p.map(|p| p.f_reference),
-                rel_error: p.map(|p| p.rel_error),
-                mac: p.map(|p| p.mac),
-                subspace_mac: p.and_then(|p| p.subspace_projection),
+                rel_error,
+                mac,
+                subspace_mac,
+                flags: row_flags(rel_error, mac, subspace_mac),
             }
         })
         .collect();
-    Ok((modes, cmp, rows))
+    Ok(ModesReport {
+        modes,
+        comparison: cmp,
+        rows,
+    })
+}
+
+/// Compute the modes and their comparison with the shipped model's reference (the
+/// author's modes): `(modes, comparison, rows)`. [`modes_report`] takes any reference.
+pub fn modes_table(
+    model: &BridgeModel,
+    n: usize,
+) -> Result<(Modes, Comparison, Vec<ModeRow>), BridgeError> {
+    let file = BridgeModelFile::bjornafjord()?;
+    let r = modes_report(model, n, file.reference.as_ref())?;
+    let cmp = r
+        .comparison
+        .ok_or_else(|| BridgeError::Reference("the shipped model has no reference".into()))?;
+    Ok((r.modes, cmp, r.rows))
 }
 
 fn opt(v: Option<f64>, prec: usize) -> String {
     v.map_or_else(|| "-".to_string(), |x| format!("{x:.prec$}"))
 }
 
-/// Format the modes report.
+/// The girder mode shapes of a report's modes: `shapes[k][node] = [x, y, z, rx, ry, rz]`
+/// in the girder's local nodal axes, mass-normalised ($`\varphi^\top M \varphi = 1`$).
+#[derive(Debug, Clone, Serialize)]
+pub struct GirderShapes {
+    /// Arc-length coordinate of each girder node from the South end (m).
+    pub node_arc_m: Vec<f64>,
+    /// Global coordinates $`(X, Y, Z)`$ of each girder node (m).
+    pub node_xyz_m: Vec<[f64; 3]>,
+    /// Per mode, per girder node, the six DOFs.
+    pub shapes: Vec<Vec<[f64; 6]>>,
+}
+
+/// The six girder DOF labels of [`GirderShapes`].
+pub const SHAPE_DOFS: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
+
+/// The girder shapes of the first `n` modes.
+pub fn girder_shapes(model: &BridgeModel, modes: &Modes, n: usize) -> GirderShapes {
+    let g = &model.geometry;
+    GirderShapes {
+        node_arc_m: g.girder_arc_coordinates(),
+        node_xyz_m: g.girder_nodes.iter().map(|p| [p.x, p.y, p.z]).collect(),
+        shapes: (0..n.min(modes.len()))
+            .map(|k| model.girder_local_shape(modes, k))
+            .collect(),
+    }
+}
+
+fn legend_lines(with_reference: bool) -> Vec<String> {
+    let mut l = vec![
+        "mode: model mode (1-based, ascending frequency)".to_string(),
+        "f [Hz]: natural frequency; T [s]: period 1/f".to_string(),
+        "dom: dominant girder DOF in girder local axes (x along the girder, y horizontal across, z up, rx torsion counted as the edge displacement rx*B/2), by the sum of squares over the girder nodes".to_string(),
+    ];
+    if with_reference {
+        l.push(
+            "ref: paired reference mode; f_ref [Hz]: its frequency; err [%]: 100 (f/f_ref - 1)"
+                .to_string(),
+        );
+        l.push("MAC: modal assurance criterion of the pair on the girder translations (local axes); subMAC: for a clustered mode, the reference mode's MAC with the model cluster subspace".to_string());
+        l.push(format!(
+            "flag: f = |err| > {:.0} %, mac = MAC < {} (subMAC for a clustered mode)",
+            100.0 * FLAG_REL_ERROR,
+            FLAG_MAC
+        ));
+    }
+    l
+}
+
+/// Format the modes report with the shipped reference's comparison (see [`format_report`]).
 pub fn format_modes(
     rows: &[ModeRow],
     cmp: &Comparison,
     format: Format,
 ) -> Result<String, BridgeError> {
+    format_rows(rows, Some(cmp), format, None)
+}
+
+/// Format a modes report; `shapes` (json, csv) exports the girder mode shapes of the rows'
+/// modes.
+pub fn format_report(
+    report: &ModesReport,
+    model: &BridgeModel,
+    format: Format,
+    shapes: bool,
+) -> Result<String, BridgeError> {
+    let sh = if shapes {
+        if format == Format::Text {
+            return Err(BridgeError::Argument(
+                "--shapes needs --format json or --format csv".into(),
+            ));
+        }
+        Some(girder_shapes(model, &report.modes, report.rows.len()))
+    } else {
+        None
+    };
+    format_rows(
+        &report.rows,
+        report.comparison.as_ref(),
+        format,
+        sh.as_ref(),
+    )
+}
+
+fn json_err(source: serde_json::Error) -> BridgeError {
+    BridgeError::Json {
+        path: "<stdout>".into(),
+        source,
+    }
+}
+
+fn format_rows(
+    rows: &[ModeRow],
+    cmp: Option<&Comparison>,
+    format: Format,
+    shapes: Option<&GirderShapes>,
+) -> Result<String, BridgeError> {
     let mut s = String::new();
-    match format {
-        Format::Text => {
-            s.push_str("mode   f [Hz]     T [s]  dom  ref  f_ref [Hz]  err [%]    MAC  subMAC\n");
+    match (format, shapes) {
+        (Format::Text, _) => {
+            if cmp.is_some() {
+                s.push_str(
+                    "mode   f [Hz]     T [s]  dom  ref  f_ref [Hz]  err [%]    MAC  subMAC  flag\n",
+                );
+            } else {
+                s.push_str("mode   f [Hz]     T [s]  dom\n");
+            }
             for r in rows {
                 s.push_str(&format!(
-                    "{:>4} {:>8.5} {:>9.3} {:>4} {:>4} {:>11} {:>8} {:>6} {:>7}\n",
-                    r.mode,
-                    r.frequency_hz,
-                    r.period_s,
-                    r.dominant_dof,
-                    r.reference_mode.map_or("-".into(), |m| m.to_string()),
-                    opt(r.reference_frequency_hz, 5),
-                    opt(r.rel_error.map(|e| 100.0 * e), 2),
-                    opt(r.mac, 3),
-                    opt(r.subspace_mac, 3),
+                    "{:>4} {:>8.5} {:>9.3} {:>4}",
+                    r.mode, r.frequency_hz, r.period_s, r.dominant_dof,
                 ));
+                if cmp.is_some() {
+                    s.push_str(&format!(
+                        " {:>4} {:>11} {:>8} {:>6} {:>7}  {}",
+                        r.reference_mode.map_or("-".into(), |m| m.to_string()),
+                        opt(r.reference_frequency_hz, 5),
+                        opt(r.rel_error.map(|e| 100.0 * e), 2),
+                        opt(r.mac, 3),
+                        opt(r.subspace_mac, 3),
+                        r.flags.join(","),
+                    ));
+                }
+                s.push('\n');
             }
-            for c in &cmp.clusters {
+            if let Some(cmp) = cmp {
+                for c in &cmp.clusters {
+                    s.push_str(&format!(
+                        "cluster: reference modes {}-{} <-> model modes {:?}: subspace MAC min {:.3}, mean {:.3}\n",
+                        c.reference.0, c.reference.1, c.model, c.subspace_mac_min, c.subspace_mac_mean
+                    ));
+                }
+                let flagged: Vec<String> = rows
+                    .iter()
+                    .filter(|r| !r.flags.is_empty())
+                    .map(|r| format!("{} ({})", r.mode, r.flags.join(",")))
+                    .collect();
                 s.push_str(&format!(
-                    "cluster: reference modes {}-{} <-> model modes {:?}: subspace MAC min {:.3}, mean {:.3}\n",
-                    c.reference.0, c.reference.1, c.model, c.subspace_mac_min, c.subspace_mac_mean
+                    "flagged: {} of {} modes{}{}\n",
+                    flagged.len(),
+                    rows.len(),
+                    if flagged.is_empty() { "" } else { ": " },
+                    flagged.join(", ")
                 ));
+            } else {
+                s.push_str(
+                    "no reference in the model file: modes without the comparison columns\n",
+                );
+            }
+            for l in legend_lines(cmp.is_some()) {
+                s.push_str(&format!("legend: {l}\n"));
             }
         }
-        Format::Csv => {
-            s.push_str("mode,frequency_hz,period_s,dominant_dof,reference_mode,reference_frequency_hz,rel_error,mac,subspace_mac\n");
+        (Format::Csv, None) => {
+            if cmp.is_some() {
+                s.push_str("mode,frequency_hz,period_s,dominant_dof,reference_mode,reference_frequency_hz,rel_error,mac,subspace_mac,flags\n");
+            } else {
+                s.push_str("mode,frequency_hz,period_s,dominant_dof\n");
+            }
             for r in rows {
                 s.push_str(&format!(
-                    "{},{:.6},{:.4},{},{},{},{},{},{}\n",
-                    r.mode,
-                    r.frequency_hz,
-                    r.period_s,
-                    r.dominant_dof,
-                    r.reference_mode.map_or(String::new(), |m| m.to_string()),
-                    r.reference_frequency_hz
-                        .map_or(String::new(), |v| format!("{v}")),
-                    r.rel_error.map_or(String::new(), |v| format!("{v:.5}")),
-                    r.mac.map_or(String::new(), |v| format!("{v:.4}")),
-                    r.subspace_mac.map_or(String::new(), |v| format!("{v:.4}")),
+                    "{},{:.6},{:.4},{}",
+                    r.mode, r.frequency_hz, r.period_s, r.dominant_dof,
                 ));
+                if cmp.is_some() {
+                    s.push_str(&format!(
+                        ",{},{},{},{},{},{}",
+                        r.reference_mode.map_or(String::new(), |m| m.to_string()),
+                        r.reference_frequency_hz
+                            .map_or(String::new(), |v| format!("{v}")),
+                        r.rel_error.map_or(String::new(), |v| format!("{v:.5}")),
+                        r.mac.map_or(String::new(), |v| format!("{v:.4}")),
+                        r.subspace_mac.map_or(String::new(), |v| format!("{v:.4}")),
+                        r.flags.join(";"),
+                    ));
+                }
+                s.push('\n');
             }
         }
-        Format::Json => {
-            let v = serde_json::json!({ "modes": rows, "clusters": cmp.clusters });
-            s = serde_json::to_string_pretty(&v).map_err(|source| BridgeError::Json {
-                path: "<stdout>".into(),
-                source,
-            })?;
+        (Format::Csv, Some(sh)) => {
+            s.push_str("mode,frequency_hz,period_s,node,arc_m,x,y,z,rx,ry,rz\n");
+            for (k, r) in rows.iter().enumerate() {
+                for (node, d) in sh.shapes[k].iter().enumerate() {
+                    s.push_str(&format!(
+                        "{},{:e},{:e},{},{},{:e},{:e},{:e},{:e},{:e},{:e}\n",
+                        r.mode,
+                        r.frequency_hz,
+                        r.period_s,
+                        node,
+                        sh.node_arc_m[node],
+                        d[0],
+                        d[1],
+                        d[2],
+                        d[3],
+                        d[4],
+                        d[5]
+                    ));
+                }
+            }
+        }
+        (Format::Json, _) => {
+            let mut modes = serde_json::to_value(rows).map_err(json_err)?;
+            if cmp.is_none() {
+                if let Some(a) = modes.as_array_mut() {
+                    for m in a.iter_mut().filter_map(|m| m.as_object_mut()) {
+                        for k in [
+                            "reference_mode",
+                            "reference_frequency_hz",
+                            "rel_error",
+                            "mac",
+                            "subspace_mac",
+                            "flags",
+                        ] {
+                            m.remove(k);
+                        }
+                    }
+                }
+            }
+            let mut v = serde_json::json!({
+                "reference": cmp.is_some(),
+                "legend": legend_lines(cmp.is_some()),
+                "units": {
+                    "frequency_hz": "Hz", "period_s": "s", "reference_frequency_hz": "Hz",
+                    "rel_error": "1 (f/f_ref - 1)", "mac": "1", "subspace_mac": "1"
+                },
+                "flag_thresholds": { "rel_error": FLAG_REL_ERROR, "mac": FLAG_MAC },
+                "modes": modes,
+            });
+            if let Some(cmp) = cmp {
+                v["clusters"] = serde_json::to_value(&cmp.clusters).map_err(json_err)?;
+            }
+            if let Some(sh) = shapes {
+                let per_mode: Vec<serde_json::Value> = rows
+                    .iter()
+                    .enumerate()
+                    .map(|(k, r)| {
+                        let mut m = serde_json::json!({
+                            "mode": r.mode,
+                            "frequency_hz": r.frequency_hz,
+                            "period_s": r.period_s,
+                        });
+                        for (i, dof) in SHAPE_DOFS.iter().enumerate() {
+                            m[*dof] = sh.shapes[k].iter().map(|d| d[i]).collect();
+                        }
+                        m
+                    })
+                    .collect();
+                v["shapes"] = serde_json::json!({
+                    "axes": "girder local nodal axes: x along the girder (South to North), y = Z cross x (horizontal), z = x cross y (up); rx, ry, rz rotations about them",
+                    "normalisation": "mass-normalised: phi^T M phi = 1 over the full model",
+                    "dofs": SHAPE_DOFS,
+                    "units": {
+                        "x": "m kg^-1/2", "y": "m kg^-1/2", "z": "m kg^-1/2",
+                        "rx": "rad kg^-1/2", "ry": "rad kg^-1/2", "rz": "rad kg^-1/2",
+                        "node_arc_m": "m", "node_xyz_m": "m"
+                    },
+                    "node_arc_m": sh.node_arc_m,
+                    "node_xyz_m": sh.node_xyz_m,
+                    "modes": per_mode,
+                });
+            }
+            s = serde_json::to_string_pretty(&v).map_err(json_err)?;
             s.push('\n');
         }
     }
@@ -270,10 +580,21 @@ pub fn format_modes(
 /// Run a `skewwind bridge` subcommand.
 pub fn run(args: BridgeArgs) -> Result<(), BridgeError> {
     match args.command {
-        BridgeCommand::Modes { n, format, model } => {
-            let m = build_model(&model)?;
-            let (_, cmp, rows) = modes_table(&m, n)?;
-            print!("{}", format_modes(&rows, &cmp, format)?);
+        BridgeCommand::Modes {
+            n,
+            format,
+            shapes,
+            model,
+        } => {
+            if shapes && format == Format::Text {
+                return Err(BridgeError::Argument(
+                    "--shapes needs --format json or --format csv".into(),
+                ));
+            }
+            let file = load_model_file(model.model.as_deref())?;
+            let m = build_model_from(&file, &model)?;
+            let report = modes_report(&m, n, file.reference.as_ref())?;
+            print!("{}", format_report(&report, &m, format, shapes)?);
             Ok(())
         }
         BridgeCommand::PlotModes {
@@ -291,32 +612,46 @@ pub fn run(args: BridgeArgs) -> Result<(), BridgeError> {
         }
         BridgeCommand::Calibrate {
             out,
+            overwrite,
+            model,
             n_fit,
             max_iter,
             fit,
         } => {
+            if !overwrite && std::path::Path::new(&out).exists() {
+                return Err(BridgeError::Argument(format!(
+                    "--out {out} exists: pass --overwrite to replace it (the shipped data are never overwritten silently)"
+                )));
+            }
+            let file = load_model_file(model.as_deref())?;
+            let reference = file.reference.as_ref().ok_or_else(|| {
+                BridgeError::Argument(format!(
+                    "the model file {} has no `reference`: nothing to calibrate against",
+                    file.file
+                ))
+            })?;
+            let defaults = CalibrationConfig::default();
+            let model = file.build_with(
+                PontoonHydro {
+                    added_mass: defaults.initial,
+                    ..PontoonHydro::none()
+                },
+                ModelOptions::default(),
+            )?;
             let cfg = CalibrationConfig {
                 n_fit,
-                n_model: (n_fit + 30).max(70),
+                // the pairing pool, at most the model's free DOFs (a small model file)
+                n_model: (n_fit + 30).max(70).min(model.free_dofs.len()),
                 max_iter,
-                ..CalibrationConfig::default()
+                clusters: reference.clusters.clone(),
+                ..defaults
             };
             let cfg = match fit {
                 FitModes::All => cfg,
                 FitModes::Odd => cfg.fit_odd(),
                 FitModes::Even => cfg.fit_even(),
             };
-            let model = BridgeModel::build(
-                &GeometryParams::default(),
-                BridgeProperties::thesis()?,
-                PontoonHydro {
-                    added_mass: cfg.initial,
-                    ..PontoonHydro::none()
-                },
-                ModelOptions::default(),
-            )?;
-            let reference = Reference::embedded()?;
-            let res = calibrate(model, &reference, &cfg, |r| {
+            let res = calibrate(model, &reference.data, &cfg, |r| {
                 eprintln!(
                     "iter {:>2}  cost {:.6e}  lambda {:.1e}  added mass {:?}",
                     r.iteration, r.cost, r.lambda, r.added_mass

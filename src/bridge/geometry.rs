@@ -30,6 +30,9 @@ pub struct GeometryParams {
     pub bridge_height: f64,
 }
 
+/// The Bjørnafjord values of Table 4, equal to the `geometry` of the shipped model file
+/// `data/bridge/bjornafjord.json` (checked by `tests/bridge_model_file.rs`); a model read
+/// from a file uses the file's values ([`super::model_file::BridgeModelFile`]).
 impl Default for GeometryParams {
     fn default() -> Self {
         Self {

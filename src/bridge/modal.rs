@@ -149,10 +149,11 @@ impl BridgeModel {
     }
 
     /// The dominant girder DOF of mode `k` among `x`, `y`, `z` and `rx`
-    /// (torsion measured as the edge displacement $`r_x B/2`$), by the sum of
+    /// (torsion measured as the edge displacement $`r_x B/2`$, $`B`$ the model's
+    /// `girder.width`), by the sum of
     /// squares over the girder nodes.
     pub fn dominant_dof(&self, modes: &Modes, k: usize) -> &'static str {
-        let half_width = 0.5 * 31.0;
+        let half_width = 0.5 * self.properties.girder.width;
         let shape = self.girder_local_shape(modes, k);
         let mut acc = [0.0f64; 4];
         for d in &shape {

@@ -1,12 +1,16 @@
-//! Structural properties of Tables 2–3 (data file `data/bridge/properties.json`).
+//! Structural properties of Tables 2–3: the `steel`, `girder`, `column`, `pontoon`,
+//! `supports` and `rayleigh` objects of the bridge model file
+//! (`data/bridge/bjornafjord.json`, [`super::model_file`]).
 
 use serde::{Deserialize, Serialize};
 
 use super::element::BeamSection;
 use super::error::BridgeError;
 
-/// The thesis' property file, embedded at compile time.
-pub const PROPERTIES_JSON: &str = include_str!("../../data/bridge/properties.json");
+/// The thesis' properties, embedded at compile time: the shipped model file (the former
+/// `properties.json` with the geometry, hydrodynamics and reference added; its property
+/// objects still deserialise as [`BridgeProperties`]).
+pub const PROPERTIES_JSON: &str = super::model_file::BJORNAFJORD_JSON;
 
 /// Steel (Table 2).
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -24,6 +28,12 @@ pub struct Steel {
 pub struct GirderProps {
     /// Table the values come from.
     pub table: String,
+    /// Deck width $`B`$ (m) (31): the torsion's edge lever $`B/2`$ when a mode's dominant
+    /// DOF is chosen.
+    pub width: f64,
+    /// Deck depth (m) (3.5), informative.
+    #[serde(default)]
+    pub height: Option<f64>,
     /// $`A`$ (m²).
     pub area: f64,
     /// $`I_y`$ (m⁴).
@@ -47,6 +57,9 @@ pub struct GirderProps {
 pub struct ColumnProps {
     /// Table the values come from.
     pub table: String,
+    /// Outer diameter (m) (7.16), informative.
+    #[serde(default)]
+    pub diameter: Option<f64>,
     /// $`A`$ (m²).
     pub area: f64,
     /// $`I_y`$ (m⁴).
@@ -114,7 +127,7 @@ pub struct BridgeProperties {
 impl BridgeProperties {
     /// The thesis' properties (Tables 2–3 and the notes).
     pub fn thesis() -> Result<Self, BridgeError> {
-        Self::from_json_str(PROPERTIES_JSON, "data/bridge/properties.json")
+        Ok(super::model_file::BridgeModelFile::bjornafjord()?.properties)
     }
 
     /// Parse a property file.

@@ -56,7 +56,21 @@ impl Reference {
 
     /// Parse the two CSV texts.
     pub fn parse(freq_csv: &str, shapes_csv: &str) -> Result<Self, BridgeError> {
-        let fpath = "mode_frequencies.csv";
+        Self::parse_named(
+            freq_csv,
+            "mode_frequencies.csv",
+            shapes_csv,
+            "girder_mode_shapes.csv",
+        )
+    }
+
+    /// Parse the two CSV texts; errors name `fpath` (frequencies) or `spath` (shapes).
+    pub fn parse_named(
+        freq_csv: &str,
+        fpath: &str,
+        shapes_csv: &str,
+        spath: &str,
+    ) -> Result<Self, BridgeError> {
         let mut rdr = csv::Reader::from_reader(freq_csv.as_bytes());
         let mut frequencies = Vec::new();
         for (i, rec) in rdr.records().enumerate() {
@@ -74,7 +88,6 @@ impl Reference {
                 .ok_or_else(|| csv_err(fpath, format!("row {i}: bad frequency")))?;
             frequencies.push(f);
         }
-        let spath = "girder_mode_shapes.csv";
         let mut rdr = csv::Reader::from_reader(shapes_csv.as_bytes());
         let n_nodes = rdr
             .headers()
