@@ -189,8 +189,8 @@ fn a_second_model_file_runs_bridge_modes_without_a_reference() {
     assert_eq!(model.geometry.n_girder_nodes(), 41);
     assert_eq!(model.geometry.n_pontoons(), 9);
     let m = model.modes(12).unwrap();
-    for k in 0..12 {
-        let f = modes[k]["frequency_hz"].as_f64().unwrap();
+    for (k, mode) in modes.iter().enumerate() {
+        let f = mode["frequency_hz"].as_f64().unwrap();
         assert!(
             (f / m.frequency_hz(k) - 1.0).abs() < 1e-12,
             "mode {k}: {f} vs {}",
