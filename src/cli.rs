@@ -158,6 +158,9 @@ pub enum Command {
     /// The frequency-domain buffeting response of the Bjørnafjord bridge (eqs 170–180,
     /// Sec. 5.6): per formulation and self-excited variant, over directions or storms.
     Response(Box<crate::response::cli::ResponseArgs>),
+    /// The aeroelastic stability of the Bjørnafjord bridge (issue 15): the critical mean
+    /// wind speed per direction, formulation and self-excited variant (quasi-steady).
+    Stability(Box<crate::stability::cli::StabilityArgs>),
     /// Print a formulation's quasi-static flutter derivatives over β = 0° … 180° at one θ
     /// (the same text the golden flutter tables pin).
     #[command(allow_negative_numbers = true)]
@@ -440,6 +443,7 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             Ok(Outcome::ok(String::new()))
         }
         Command::Response(args) => Ok(Outcome::ok(crate::response::cli::run(*args)?)),
+        Command::Stability(args) => Ok(Outcome::ok(crate::stability::cli::run(*args)?)),
         Command::Table {
             table,
             coefficients,

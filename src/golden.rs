@@ -199,3 +199,59 @@ pub fn approaches_table(
 pub fn zhu_comparison(model: &str) -> Result<String> {
     crate::compare::golden_text(model)
 }
+
+/// Cardinal directions of the stability golden table (deg): those of the response table.
+pub const STABILITY_DIRECTIONS: [f64; 4] = RESPONSE_DIRECTIONS;
+
+/// Self-excited variants of the stability golden table (issue 15: 4 directions × 3
+/// variants), pinned like [`RESPONSE_VARIANTS`].
+pub const STABILITY_VARIANTS: [&str; 3] = ["6dof", "3dof-costa", "3dof-zhu"];
+
+/// The stability golden table: the quasi-steady critical mean wind speed of the default
+/// formulation for [`STABILITY_DIRECTIONS`] × [`STABILITY_VARIANTS`] with the constrained
+/// fit and the modes of `problem`, U ≤ 150 m/s. One line per (direction, variant): U_crit,
+/// kind, frequency and dominant mode (1-based).
+pub fn stability_critical(
+    problem: &crate::response::ResponseProblem,
+    model: &dyn DynModel,
+) -> Result<String> {
+    use crate::response::{Aero, Variant};
+    use crate::stability::{direction::analyse_direction, SearchOptions, Stability};
+    let f = crate::formulation::default_formulation();
+    let opt = SearchOptions::default();
+    let mut s = format!(
+        "# quasi-steady critical mean wind speed at the girder (m/s); {} / {} / {} modes / U <= {} m/s\n",
+        f.info().id,
+        model.model_name(),
+        problem.base.omega.len(),
+        opt.u_max
+    );
+    for d in STABILITY_DIRECTIONS {
+        for name in STABILITY_VARIANTS {
+            let v = Variant::parse(name)?;
+            v.check_pair(f)?;
+            let aero = Aero {
+                formulation: f,
+                model,
+                section: Section::default(),
+                variant: v,
+            };
+            let r = analyse_direction(problem, &aero, d, &opt)?;
+            match &r.stability {
+                Stability::Unstable(c) => s.push_str(&format!(
+                    "dir={d} variant={} u_crit={} kind={} f_hz={} mode={}\n",
+                    v.label(),
+                    crate::numfmt::sig7(c.u),
+                    c.kind.label(),
+                    crate::numfmt::sig7(c.frequency_hz()),
+                    c.root.dominant().0 + 1
+                )),
+                Stability::Stable { u_max } => s.push_str(&format!(
+                    "dir={d} variant={} stable_up_to={u_max}\n",
+                    v.label()
+                )),
+            }
+        }
+    }
+    Ok(s)
+}

@@ -46,6 +46,7 @@ pub mod record;
 pub mod response;
 pub mod scalar;
 pub mod setting;
+pub mod stability;
 pub mod wind;
 pub mod windtunnel;
 

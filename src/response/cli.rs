@@ -134,7 +134,8 @@ pub struct ResponseArgs {
     pub out: Option<PathBuf>,
 }
 
-fn progress(n: usize, what: &str) -> ProgressBar {
+/// A progress bar on stderr (hidden when stderr is not a terminal).
+pub fn progress(n: usize, what: &str) -> ProgressBar {
     let pb = ProgressBar::with_draw_target(Some(n as u64), ProgressDrawTarget::stderr());
     if !std::io::stderr().is_terminal() {
         pb.set_draw_target(ProgressDrawTarget::hidden());
@@ -243,21 +244,24 @@ fn make_grid(a: &ResponseArgs, base: &BridgeBase) -> Result<FrequencyGrid> {
     }
 }
 
-fn create_dir(p: &Path) -> Result<()> {
+/// `mkdir -p` with the path in the error.
+pub fn create_dir(p: &Path) -> Result<()> {
     std::fs::create_dir_all(p).map_err(|e| Error::Io {
         path: p.display().to_string(),
         source: e,
     })
 }
 
-fn write(p: &Path, text: &str) -> Result<()> {
+/// Write a file with the path in the error.
+pub fn write(p: &Path, text: &str) -> Result<()> {
     std::fs::write(p, text).map_err(|e| Error::Io {
         path: p.display().to_string(),
         source: e,
     })
 }
 
-fn dir_tag(d: f64) -> String {
+/// A direction as a file-name tag (`010`, `12.5`).
+pub fn dir_tag(d: f64) -> String {
     if d.fract() == 0.0 {
         format!("{:03}", d as i64)
     } else {

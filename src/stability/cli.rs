@@ -1,0 +1,477 @@
+//! `skewwind stability`: the critical mean wind speed of the Bjørnafjord bridge per
+//! direction, formulation and self-excited variant (issue 15 items 2 and 4), with CSV and
+//! SVG outputs.
+
+use super::direction::{analyse_direction, DirectionStability};
+use super::plot;
+use super::track::{track, SearchOptions, Stability};
+use crate::coefficients;
+use crate::error::{Error, Result};
+use crate::formulation::{self, DynFormulation, Section};
+use crate::response::cli::{create_dir, dir_tag, progress, write};
+use crate::response::{self, Aero, BridgeBase, HydroDamping, Variant};
+use crate::wind;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// The formulations of the issue's grid (ids resolved through [`formulation::by_id`]).
+pub const GRID_FORMULATIONS: [&str; 4] = ["costa3d", "zhu", "costa2d", "cosine"];
+
+/// The default number of modes of `skewwind stability` (see `derivations/stability.md`).
+pub const DEFAULT_MODES: usize = 40;
+
+/// Arguments of `skewwind stability`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct StabilityArgs {
+    /// Buffeting formulation ids, comma-separated (default: the issue's grid).
+    #[arg(long, default_value = "costa3d,zhu,costa2d,cosine")]
+    pub formulation: String,
+    /// Self-excited variants, comma-separated: 6dof, 3dof-<formulation>, or `supported`
+    /// (every variant with self-excited forces that each formulation supports). `none` has
+    /// nothing to analyse and is an error.
+    #[arg(long, default_value = "6dof")]
+    pub self_excited: String,
+    /// Coefficient file or built-in model.
+    #[arg(long, default_value = "bjornafjord-constrained")]
+    pub coefficients: String,
+    /// Cardinal directions the wind comes from (deg): `280`, `280,340` or the half-open
+    /// range `A:B:S`. With a range, the two half-steps beside each series' minimum are added.
+    #[arg(long, default_value = "0:360:10")]
+    pub directions: String,
+    /// Do not add the half-steps beside the minimum.
+    #[arg(long)]
+    pub no_refine: bool,
+    /// The highest mean wind speed searched (m/s at the girder).
+    #[arg(long, default_value_t = 150.0)]
+    pub u_max: f64,
+    /// The largest step of the U scan (m/s).
+    #[arg(long, default_value_t = 1.0)]
+    pub du: f64,
+    /// Number of modes.
+    #[arg(long, default_value_t = DEFAULT_MODES)]
+    pub modes: usize,
+    /// Pontoon potential damping ζ_h (%), weighted by each mode's pontoon mass share.
+    #[arg(long, default_value_t = 0.0)]
+    pub hydro_damping: f64,
+    /// Worker threads (default: all cores); results do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Output folder.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// One (formulation, variant) series of the grid.
+#[derive(Clone, Copy)]
+pub struct Pair {
+    /// The buffeting formulation.
+    pub formulation: &'static dyn DynFormulation,
+    /// The self-excited variant.
+    pub variant: Variant,
+}
+
+impl Pair {
+    /// `<formulation>/<variant>`.
+    pub fn label(&self) -> String {
+        format!("{}/{}", self.formulation.info().id, self.variant.label())
+    }
+}
+
+/// The (formulation, variant) pairs of the arguments; an unsupported pair is an error
+/// naming the variants the formulation supports.
+pub fn pairs(formulations: &str, variants: &str) -> Result<Vec<Pair>> {
+    let mut out = Vec::new();
+    let fs: Vec<&str> = formulations
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    if fs.is_empty() {
+        return Err(Error::Invalid("--formulation: no formulation given".into()));
+    }
+    let vs: Vec<&str> = variants
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    if vs.is_empty() {
+        return Err(Error::Invalid("--self-excited: no variant given".into()));
+    }
+    for id in fs {
+        let f = formulation::by_id(id)?;
+        let supported: Vec<Variant> = response::supported_variants(f)
+            .into_iter()
+            .filter(|v| !matches!(v, Variant::None))
+            .collect();
+        for &name in &vs {
+            if name == "supported" {
+                if supported.is_empty() {
+                    return Err(Error::Invalid(format!(
+                        "formulation {id} supports no self-excited variant: nothing to analyse"
+                    )));
+                }
+                out.extend(supported.iter().map(|&variant| Pair {
+                    formulation: f,
+                    variant,
+                }));
+                continue;
+            }
+            let variant = Variant::parse(name)?;
+            if matches!(variant, Variant::None) {
+                return Err(Error::Invalid(
+                    "--self-excited none: without self-excited forces there is nothing to analyse \
+                     (choose 6dof, 3dof-<formulation> or supported)"
+                        .into(),
+                ));
+            }
+            variant.check_pair(f).map_err(|e| {
+                Error::Invalid(format!(
+                    "the grid does not support {id} with {name}: {e} (supported for {id}: {})",
+                    supported
+                        .iter()
+                        .map(|v| v.label())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+            })?;
+            out.push(Pair {
+                formulation: f,
+                variant,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The half-steps beside the minimum critical speed of `rows` (directions wrapped to
+/// [0°, 360°)) that are not yet in it.
+pub fn refinement(rows: &[(f64, Option<f64>)], step: f64) -> Vec<f64> {
+    let min = rows
+        .iter()
+        .filter_map(|(d, u)| u.map(|u| (*d, u)))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let Some((d, _)) = min else {
+        return Vec::new();
+    };
+    [d - 0.5 * step, d + 0.5 * step]
+        .into_iter()
+        .map(|x| x.rem_euclid(360.0))
+        .filter(|x| rows.iter().all(|(d, _)| (d - x).abs() > 1e-9))
+        .collect()
+}
+
+/// The CSV header of `critical.csv`.
+pub const CSV_HEADER: &str = "formulation,variant,direction_deg,beta_g_deg,result,u_crit_mps,f_crit_hz,zeta_at_crossing,dominant_mode,modes_involved,structural_f_hz_of_branch,stable_up_to_mps\n";
+
+/// One line of `critical.csv` (modes 1-based; `modes_involved` = mode:participation down
+/// to 5 %).
+pub fn csv_line(pair: &Pair, r: &DirectionStability) -> String {
+    let head = format!(
+        "{},{},{},{:.6}",
+        pair.formulation.info().id,
+        pair.variant.label(),
+        r.direction,
+        r.beta_g
+    );
+    match &r.stability {
+        Stability::Unstable(c) => {
+            let modes: Vec<String> = c
+                .modes(0.05)
+                .iter()
+                .map(|(k, p)| format!("{}:{p:.3}", k + 1))
+                .collect();
+            format!(
+                "{head},{},{:.6},{:.6},{:.3e},{},{},{:.6},\n",
+                c.kind.label(),
+                c.u,
+                c.frequency_hz(),
+                c.root.zeta(),
+                c.root.dominant().0 + 1,
+                modes.join(";"),
+                c.root0.frequency_hz()
+            )
+        }
+        Stability::Stable { u_max } => format!("{head},stable,,,,,,,{u_max}\n"),
+    }
+}
+
+/// A named curve of (U, ζ %) points.
+pub type Curve = (String, Vec<(f64, f64)>);
+
+/// The damping curves (ζ in %) of a direction over [0, u_end] in `steps` steps: the
+/// critical branch and the `extra` branches of lowest minimum damping, one per conjugate
+/// pair (Im λ ≥ 0 at U = 0), labelled by their structural frequency.
+pub fn damping_curves(
+    r: &DirectionStability,
+    u_end: f64,
+    steps: usize,
+    extra: usize,
+) -> Result<Vec<Curve>> {
+    let us: Vec<f64> = (0..=steps)
+        .map(|i| u_end * i as f64 / steps as f64)
+        .collect();
+    let roots = track(&r.qs, &us)?;
+    let nb = roots[0].len();
+    let mut cands: Vec<(usize, f64)> = (0..nb)
+        .filter(|&b| roots[0][b].lambda.im >= 0.0)
+        .map(|b| {
+            let m = roots
+                .iter()
+                .map(|rs| rs[b].zeta())
+                .fold(f64::INFINITY, f64::min);
+            (b, m)
+        })
+        .collect();
+    cands.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut chosen: Vec<usize> = Vec::new();
+    if let Stability::Unstable(c) = &r.stability {
+        let b = c.branch;
+        // the member of the pair with Im λ ≥ 0 at U = 0
+        let b = if roots[0][b].lambda.im >= 0.0 {
+            b
+        } else {
+            (0..nb)
+                .filter(|&j| roots[0][j].lambda.im >= 0.0)
+                .min_by(|&i, &j| {
+                    let di = (roots[0][i].lambda - roots[0][b].lambda.conj()).norm();
+                    let dj = (roots[0][j].lambda - roots[0][b].lambda.conj()).norm();
+                    di.total_cmp(&dj)
+                })
+                .unwrap_or(b)
+        };
+        chosen.push(b);
+    }
+    for (b, _) in cands {
+        if chosen.len() > extra {
+            break;
+        }
+        if !chosen.contains(&b) {
+            chosen.push(b);
+        }
+    }
+    Ok(chosen
+        .into_iter()
+        .map(|b| {
+            let r0 = &roots[0][b];
+            let name = format!(
+                "branch of mode {} ({:.4} Hz)",
+                r0.dominant().0 + 1,
+                r0.frequency_hz()
+            );
+            let pts = us
+                .iter()
+                .zip(&roots)
+                .map(|(u, rs)| (*u, 100.0 * rs[b].zeta()))
+                .collect();
+            (name, pts)
+        })
+        .collect())
+}
+
+/// Run `skewwind stability`; returns the summary to print.
+pub fn run(a: StabilityArgs) -> Result<String> {
+    match a.threads {
+        Some(0) => Err(Error::Invalid("--threads must be at least 1".into())),
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .map_err(|e| Error::Invalid(format!("thread pool: {e}")))?
+            .install(|| run_inner(a)),
+        None => run_inner(a),
+    }
+}
+
+type SeriesRows = Vec<DirectionStability>;
+
+fn run_pairs(
+    jobs: &[(usize, f64)],
+    pairs: &[Pair],
+    problem: &response::ResponseProblem,
+    model: &dyn coefficients::DynModel,
+    opt: &SearchOptions,
+) -> Result<Vec<(usize, DirectionStability)>> {
+    let pb = progress(jobs.len(), "directions");
+    let res: Vec<Result<(usize, DirectionStability)>> = jobs
+        .par_iter()
+        .map(|&(p, d)| {
+            let aero = Aero {
+                formulation: pairs[p].formulation,
+                model,
+                section: Section::default(),
+                variant: pairs[p].variant,
+            };
+            let r = analyse_direction(problem, &aero, d, opt)
+                .map_err(|e| Error::Invalid(format!("{} at {d}°: {e}", pairs[p].label())));
+            pb.inc(1);
+            r.map(|r| (p, r))
+        })
+        .collect();
+    pb.finish_and_clear();
+    res.into_iter().collect()
+}
+
+fn run_inner(a: StabilityArgs) -> Result<String> {
+    if !(a.hydro_damping.is_finite() && a.hydro_damping >= 0.0 && a.hydro_damping < 100.0) {
+        return Err(Error::Invalid(format!(
+            "--hydro-damping {} must be in [0, 100) %",
+            a.hydro_damping
+        )));
+    }
+    let opt = SearchOptions {
+        u_max: a.u_max,
+        du: a.du,
+        ..SearchOptions::default()
+    };
+    if !(a.u_max.is_finite() && a.u_max > 0.0) {
+        return Err(Error::Invalid(format!(
+            "--u-max {} must be a positive speed (m/s)",
+            a.u_max
+        )));
+    }
+    if !(a.du.is_finite() && a.du > 0.0 && a.du <= a.u_max) {
+        return Err(Error::Invalid(format!(
+            "--du {} must be positive and at most --u-max",
+            a.du
+        )));
+    }
+    let directions = wind::parse_directions(&a.directions)?;
+    let pairs = pairs(&a.formulation, &a.self_excited)?;
+    let model = coefficients::load(&a.coefficients)?;
+    create_dir(&a.out)?;
+    let base = BridgeBase::thesis(a.modes)?;
+    let problem = base.problem(HydroDamping {
+        zeta: a.hydro_damping / 100.0,
+    })?;
+    let jobs: Vec<(usize, f64)> = (0..pairs.len())
+        .flat_map(|p| directions.iter().map(move |&d| (p, d)))
+        .collect();
+    let mut results = run_pairs(&jobs, &pairs, &problem, model.as_ref(), &opt)?;
+    let step =
+        (a.directions.contains(':') && directions.len() > 1).then(|| directions[1] - directions[0]);
+    if let (Some(step), false) = (step, a.no_refine) {
+        let mut extra = Vec::new();
+        for p in 0..pairs.len() {
+            let rows: Vec<(f64, Option<f64>)> = results
+                .iter()
+                .filter(|(q, _)| *q == p)
+                .map(|(_, r)| (r.direction, r.stability.critical_u()))
+                .collect();
+            extra.extend(refinement(&rows, step).into_iter().map(|d| (p, d)));
+        }
+        results.extend(run_pairs(&extra, &pairs, &problem, model.as_ref(), &opt)?);
+    }
+    let mut series: Vec<SeriesRows> = vec![Vec::new(); pairs.len()];
+    for (p, r) in results {
+        series[p].push(r);
+    }
+    for s in &mut series {
+        s.sort_by(|a, b| a.direction.total_cmp(&b.direction));
+    }
+    write_outputs(&a.out, &pairs, &series, &opt, a.modes, &model.model_name())
+}
+
+fn write_outputs(
+    out: &Path,
+    pairs: &[Pair],
+    series: &[SeriesRows],
+    opt: &SearchOptions,
+    modes: usize,
+    model: &str,
+) -> Result<String> {
+    let mut csv = String::from(CSV_HEADER);
+    let mut summary = format!(
+        "# Critical mean wind speed (quasi-steady), {model}, {modes} modes, U ≤ {} m/s\n\n\
+         | formulation | variant | lowest U_crit [m/s] | direction [deg] | kind | f [Hz] | dominant mode |\n\
+         |---|---|---|---|---|---|---|\n",
+        opt.u_max
+    );
+    for (pair, rows) in pairs.iter().zip(series) {
+        for r in rows {
+            csv.push_str(&csv_line(pair, r));
+        }
+        let worst = rows
+            .iter()
+            .filter_map(|r| match &r.stability {
+                Stability::Unstable(c) => Some((r, c)),
+                Stability::Stable { .. } => None,
+            })
+            .min_by(|a, b| a.1.u.total_cmp(&b.1.u));
+        let tag = format!("{}_{}", pair.formulation.info().id, pair.variant.label());
+        match worst {
+            Some((r, c)) => {
+                summary.push_str(&format!(
+                    "| {} | {} | {:.2} | {} | {} | {:.4} | {} |\n",
+                    pair.formulation.info().id,
+                    pair.variant.label(),
+                    c.u,
+                    r.direction,
+                    c.kind.label(),
+                    c.frequency_hz(),
+                    c.root.dominant().0 + 1
+                ));
+                let u_end = (1.25 * c.u).min(opt.u_max).max(c.u);
+                let curves = damping_curves(r, u_end, 150, 5)?;
+                let mut dcsv = String::from("branch,u_mps,zeta_pct\n");
+                for (name, pts) in &curves {
+                    for (u, z) in pts {
+                        dcsv.push_str(&format!("\"{name}\",{u:.6},{z:.6e}\n"));
+                    }
+                }
+                write(&out.join(format!("damping_{tag}.csv")), &dcsv)?;
+                plot::damping_vs_u(
+                    &out.join(format!("damping_{tag}.svg")).display().to_string(),
+                    &format!(
+                        "{}: wind from {}°, U_crit = {:.2} m/s ({})",
+                        pair.label(),
+                        dir_tag(r.direction),
+                        c.u,
+                        c.kind.label()
+                    ),
+                    &curves,
+                    Some(c.u),
+                )?;
+            }
+            None => summary.push_str(&format!(
+                "| {} | {} | stable up to {} | | | | |\n",
+                pair.formulation.info().id,
+                pair.variant.label(),
+                opt.u_max
+            )),
+        }
+    }
+    write(&out.join("critical.csv"), &csv)?;
+    // one polar panel per variant, one series per formulation; stable points at U_max
+    let mut variants: Vec<String> = pairs.iter().map(|p| p.variant.label()).collect();
+    variants.dedup();
+    variants.sort();
+    variants.dedup();
+    let panels: Vec<response::plot::Panel> = variants
+        .iter()
+        .map(|v| response::plot::Panel {
+            title: format!("critical U [m/s], {v} (stable drawn at U_max)"),
+            x_label: String::new(),
+            y_label: String::new(),
+            series: pairs
+                .iter()
+                .zip(series)
+                .filter(|(p, _)| &p.variant.label() == v)
+                .map(|(p, rows)| {
+                    (
+                        p.formulation.info().id.to_string(),
+                        rows.iter()
+                            .map(|r| (r.direction, r.stability.critical_u().unwrap_or(opt.u_max)))
+                            .collect(),
+                    )
+                })
+                .collect(),
+        })
+        .collect();
+    response::plot::polar(
+        &out.join("critical_polar.svg").display().to_string(),
+        &format!("Critical mean wind speed against direction ({model}, {modes} modes)"),
+        &panels,
+        panels.len().clamp(1, 3),
+    )?;
+    write(&out.join("summary.md"), &summary)?;
+    Ok(summary)
+}
