@@ -1,0 +1,83 @@
+//! `skewwind stability` bad input (issue 15: a clear error, before any bridge is built)
+//! and the refinement of the direction grid.
+
+use skewwind::stability::cli::{pairs, refinement, run, StabilityArgs};
+
+fn args(formulation: &str, variant: &str, directions: &str) -> StabilityArgs {
+    StabilityArgs {
+        formulation: formulation.into(),
+        self_excited: variant.into(),
+        coefficients: "bjornafjord-constrained".into(),
+        directions: directions.into(),
+        no_refine: false,
+        u_max: 150.0,
+        du: 1.0,
+        modes: 4,
+        hydro_damping: 0.0,
+        threads: Some(1),
+        out: std::env::temp_dir().join("skewwind-stability-cli-test"),
+    }
+}
+
+fn err(a: StabilityArgs) -> String {
+    run(a).unwrap_err().to_string()
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    let e = err(args("costa3d", "none", "0:360:10"));
+    assert!(
+        e.contains("--self-excited none") && e.contains("nothing to analyse"),
+        "{e}"
+    );
+    let e = err(args("costa3d", "7dof", "0:360:10"));
+    assert!(e.contains("unknown self-excited variant \"7dof\""), "{e}");
+    let e = err(args("costa3d", "6dof", "0:360:-10"));
+    assert!(e.contains("the step S must be positive"), "{e}");
+    let e = err(args("costa3d", "6dof", "10:5:1"));
+    assert!(e.contains("[A, B)"), "{e}");
+    let e = err(args("nosuch", "6dof", "0:360:10"));
+    assert!(e.contains("unknown formulation \"nosuch\""), "{e}");
+    let mut a = args("costa3d", "6dof", "280");
+    a.u_max = -1.0;
+    assert!(err(a).contains("--u-max -1"));
+    let mut a = args("costa3d", "6dof", "280");
+    a.du = 0.0;
+    assert!(err(a).contains("--du 0"));
+}
+
+#[test]
+fn grid_pairs_and_unsupported_pairs() {
+    let p = pairs("costa3d,zhu", "6dof").unwrap();
+    let labels: Vec<String> = p.iter().map(|p| p.label()).collect();
+    assert_eq!(labels, ["costa3d/6dof", "zhu/6dof"]);
+    // a pair the grid does not support names the supported ones
+    for f in skewwind::formulation::ALL {
+        let id = f.info().id;
+        if let Err(e) = pairs(id, "3dof-costa") {
+            let e = e.to_string();
+            assert!(
+                e.contains(&format!("does not support {id} with 3dof-costa")),
+                "{e}"
+            );
+            assert!(e.contains(&format!("supported for {id}")), "{e}");
+            return;
+        }
+    }
+    panic!("every formulation pairs with 3dof-costa: the unsupported-pair error is untested");
+}
+
+#[test]
+fn refinement_adds_the_half_steps_beside_the_minimum() {
+    let rows = [
+        (0.0, Some(80.0)),
+        (10.0, Some(40.0)),
+        (20.0, None),
+        (350.0, Some(60.0)),
+    ];
+    assert_eq!(refinement(&rows, 10.0), vec![5.0, 15.0]);
+    let rows = [(0.0, Some(30.0)), (10.0, Some(40.0))];
+    assert_eq!(refinement(&rows, 10.0), vec![355.0, 5.0]);
+    let stable = [(0.0, None), (10.0, None)];
+    assert!(refinement(&stable, 10.0).is_empty());
+}
