@@ -36,19 +36,41 @@ pub enum Format {
 /// Output format of `skewwind matrices`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum MatricesFormat {
-    /// One JSON object.
+    /// One JSON object for one point; a JSON array of them for a grid.
     Json,
+    /// A header and one row per point (numbers bit-identical to the JSON's; notes and
+    /// labels are in the JSON only).
+    Csv,
 }
 
-const MODELS_HELP: &str =
-    "Coefficient file (JSON) or built-in model name: example, bjornafjord-constrained, \
+/// The `--coefficients` help: every built-in model (a macro so that a command can append
+/// its own note with `concat!`).
+#[macro_export]
+macro_rules! models_help {
+    () => {
+        "Coefficient file (JSON) or built-in model name: example (an invented model that exercises \
+every term, ten times a real deck's drag), example-deck (a realistic closed-box deck under this \
+normalisation: C_y = 0.075 at B = 31 m, i.e. C_D = 0.66 on the depth D = 3.5 m), \
+bjornafjord-constrained, \
 bjornafjord-free, bjornafjord-2d, bjornafjord-cosine, author-2d-fit-cons (the thesis author's \
 own constrained fit). The fitted models carry their data domain and points outside it are \
 flagged as extrapolated; a polynomial file (schema version 1, e.g. example) carries none, so \
 nothing is flagged for it. The 2D formulations (costa2d, costa2d1d) and cosine read the model's \
 beta = 0 curves C_y, C_z, C_rx: a \"2d\" file gives them directly, a bivariate model its \
 beta = 0 curves (costa2d1d also |C_x(-90 deg, 0)|; a 2d file has none); a \"cosine\" file is \
-refused by them. `skewwind formulations` says what each formulation takes";
+refused by them. `skewwind formulations` says what each formulation takes"
+    };
+}
+
+/// [`models_help!`] as a constant.
+pub const MODELS_HELP: &str = models_help!();
+
+const CONVENTION_HELP: &str = "Sign convention of the flutter derivatives: thesis (the Ls \
+components f_y, f_z, m_rx and Delta_y, Delta_z, Delta_rx), scanlan (D = f_y, L = f_z, M = -m_rx, \
+p = Delta_y, h = Delta_z, alpha = -Delta_rx, tied to the girder axes at every beta), \
+scanlan-wind (as scanlan for |beta| <= 90 deg; beyond, the axes turn 180 deg about z so drag \
+stays along the wind: P5, P6, H2, H3, H5, H6, A1, A4 change sign there; a symmetric model \
+then gives the same derivatives at beta and 180 - beta)";
 
 const STRICT_HELP: &str = "Make a point outside the model's data domain an error (exit 2) \
 instead of a flag and a warning";
@@ -56,7 +78,9 @@ instead of a flag and a warning";
 const DATA_HELP: &str = "The data: a folder in the thesis' rig layout (table13_angles.csv … \
 table19_crz.csv) or a point file, a CSV with the header beta_deg,theta_deg,Cx,Cy,Cz,Crx,Cry,Crz \
 (β in [0°, 90°] and θ in degrees, coefficients in Ls normalised as eq 206; other columns are \
-ignored). Default: the shipped Tables 13-19, compiled into the binary";
+ignored), or a normal-wind point file with the header theta_deg,C_D,C_L,C_M,D,B (wind-axis \
+coefficients at the angle of attack, drag normalised by the deck depth D, moment nose-up; \
+converted to Ls at beta = 0 with C_y = (D/B) C_D; run skewwind with --b B). Default: the shipped Tables 13-19, compiled into the binary";
 
 /// The sub-commands.
 #[derive(Debug, Subcommand)]
@@ -80,16 +104,30 @@ pub enum Command {
         timings: bool,
     },
     /// Print the coefficients, buffeting and motion-dependent matrices and flutter
-    /// derivatives of a formulation at one mean wind, as JSON.
+    /// derivatives of a formulation at one mean wind or a grid of them, as JSON or CSV.
+    ///
+    /// Units: coefficients in the element's body axes Ls, angles in radians (derivatives
+    /// per rad); forces normalised by B (C_x, C_y, C_z), moments by B² (C_rx, C_ry, C_rz),
+    /// except where a formulation normalises drag by H (`skewwind formulations` says
+    /// which). Matrices are dimensional, per unit girder length, in Gw (rows Xu … rZw);
+    /// each array key K has sibling keys K_labels (rows, columns and their systems) and
+    /// K_units (SI units per entry). Flutter derivatives are k-free: k*X for X1,2,5 and
+    /// k²*X for X3,4,6 (the quasi-static values at k = 1), in --convention.
     #[command(allow_negative_numbers = true)]
     Matrices {
-        /// Local mean yaw β (deg); wrapped into ]−180°, 180°].
-        #[arg(long)]
-        beta: f64,
-        /// Local mean inclination θ (deg), in ]−90°, 90°[.
-        #[arg(long)]
-        theta: f64,
-        /// Mean wind speed U (m/s).
+        /// Local mean yaw β (deg), wrapped into ]−180°, 180°]: a value, a list `0,30,60`
+        /// or a half-open range `A:B:S` = {A + kS < B} (e.g. `-90:91:15`).
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "grid")]
+        beta: Option<String>,
+        /// Local mean inclination θ (deg) in ]−90°, 90°[: a value, a list or a half-open
+        /// range `A:B:S`, as --beta. A grid of --beta and --theta runs β outer, θ inner.
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "grid")]
+        theta: Option<String>,
+        /// A grid file instead of --beta/--theta: CSV with the header beta_deg,theta_deg
+        /// and optionally U (other columns ignored).
+        #[arg(long, conflicts_with_all = ["beta", "theta"])]
+        grid: Option<String>,
+        /// Mean wind speed U (m/s) (a grid file's U column overrides it).
         #[arg(long)]
         u: f64,
         #[arg(long, help = MODELS_HELP)]
@@ -100,12 +138,15 @@ pub enum Command {
         /// Air density ρ (kg/m³).
         #[arg(long, default_value_t = DEFAULT_RHO)]
         rho: f64,
-        /// Section width B (m).
+        /// Section width B (m): the reference length of every coefficient (B for forces,
+        /// B² for moments), except drag where a formulation normalises it by H.
         #[arg(long, default_value_t = DEFAULT_B)]
         b: f64,
         /// Section height H (m) (normalises drag in the formulations that use it).
         #[arg(long, default_value_t = DEFAULT_H)]
         h: f64,
+        #[arg(long, value_enum, default_value_t = Convention::Thesis, help = CONVENTION_HELP)]
+        convention: Convention,
         /// Output format.
         #[arg(long, value_enum, default_value_t = MatricesFormat::Json)]
         format: MatricesFormat,
@@ -179,8 +220,7 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = TableFormat::Text)]
         format: TableFormat,
-        /// Sign convention of the derivatives.
-        #[arg(long, value_enum, default_value_t = Convention::Thesis)]
+        #[arg(long, value_enum, default_value_t = Convention::Thesis, help = CONVENTION_HELP)]
         convention: Convention,
         #[arg(long, help = STRICT_HELP)]
         strict: bool,
@@ -196,9 +236,8 @@ pub enum Command {
     /// and relative differences, over beta = 0 ... 180 deg and the given theta.
     #[command(allow_negative_numbers = true)]
     Compare {
-        /// Coefficient files or built-in model names, comma-separated or repeated (default:
-        /// the golden tables' two).
-        #[arg(long, value_delimiter = ',', default_values = crate::compare::DEFAULT_MODELS)]
+        #[arg(long, value_delimiter = ',', default_values = crate::compare::DEFAULT_MODELS,
+              help = concat!(models_help!(), "; comma-separated or repeated (default: the golden tables' two)"))]
         coefficients: Vec<String>,
         /// Formulation ids, comma-separated or repeated; the first is the reference
         /// (`skewwind formulations` lists them).
@@ -207,7 +246,7 @@ pub enum Command {
         /// Inclinations θ (deg), comma-separated, each in ]−90°, 90°[.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = crate::compare::THETA_GRID_DEG)]
         theta: Vec<f64>,
-        /// β step (deg) of the grid 0° … 180°.
+        /// β step (deg) of the grid 0° … 180°; the grid stops at the last step ≤ 180°.
         #[arg(long, default_value_t = crate::compare::BETA_STEP_DEG)]
         beta_step: f64,
         /// Mean wind speed U (m/s).
@@ -257,8 +296,7 @@ pub enum Command {
         /// Which table.
         #[arg(value_enum)]
         table: Table,
-        /// Coefficient file or built-in model name (a-b-gw only).
-        #[arg(long, default_value = "example")]
+        #[arg(long, default_value = "example", help = concat!(models_help!(), " (used by the a-b-gw table only)"))]
         coefficients: String,
         /// Formulation id.
         #[arg(long, default_value = formulation::DEFAULT_ID)]
@@ -388,23 +426,37 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
         Command::Matrices {
             beta,
             theta,
+            grid,
             u,
             coefficients,
             formulation,
             rho,
             b,
             h,
-            format: MatricesFormat::Json,
+            convention,
+            format,
             strict,
-        } => matrices_cmd(
-            beta,
-            theta,
-            u,
-            &coefficients,
-            &formulation,
-            (rho, b, h),
-            strict,
-        ),
+        } => {
+            let base = crate::record::Point {
+                beta_deg: 0.0,
+                theta_deg: 0.0,
+                u,
+                rho,
+                b,
+                h,
+                convention,
+            };
+            let spec = match (grid, beta, theta) {
+                (Some(path), _, _) => GridSpec::File(path),
+                (None, Some(b), Some(t)) => GridSpec::Ranges(b, t),
+                _ => {
+                    return Err(crate::Error::Invalid(
+                        "matrices needs --beta and --theta, or --grid FILE".into(),
+                    ))
+                }
+            };
+            matrices_cmd(&spec, &base, &coefficients, &formulation, format, strict)
+        }
         Command::Formulations => Ok(Outcome::ok(formulations_cmd())),
         Command::BookPages { out } => book_pages_cmd(&out),
         Command::Fit {
@@ -800,47 +852,88 @@ fn audit_cmd(seed: u64, points: usize, format: Format, timings: bool) -> crate::
     })
 }
 
+/// Where `matrices` takes its points from.
+enum GridSpec {
+    /// A grid file.
+    File(String),
+    /// `--beta` and `--theta` specs (values, lists or ranges).
+    Ranges(String, String),
+}
+
 fn matrices_cmd(
-    beta: f64,
-    theta: f64,
-    u: f64,
-    spec: &str,
+    spec: &GridSpec,
+    base: &crate::record::Point,
+    model_spec: &str,
     formulation_id: &str,
-    (rho, b, h): (f64, f64, f64),
+    format: MatricesFormat,
     strict: bool,
 ) -> crate::Result<Outcome> {
     let f = formulation::by_id(formulation_id)?;
-    let wind = MeanWind::from_degrees(beta, theta, u)?;
-    let section = Section::new(rho, b, h)?;
-    let model = coefficients::load(spec)?;
-    let st = Setting {
-        wind,
-        section,
-        model: model.as_ref(),
+    let model = coefficients::load(model_spec)?;
+    let (points, single) = match spec {
+        GridSpec::File(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| crate::Error::Invalid(format!("grid file {path}: {e}")))?;
+            (crate::record::read_grid(&text, path, base)?, false)
+        }
+        GridSpec::Ranges(b, t) => {
+            let betas = crate::wind::parse_values(b, "--beta")?;
+            let thetas = crate::wind::parse_values(t, "--theta")?;
+            let single = betas.len() == 1
+                && thetas.len() == 1
+                && !b.contains([':', ','])
+                && !t.contains([':', ',']);
+            let pts = betas
+                .iter()
+                .flat_map(|&beta_deg| {
+                    thetas.iter().map(move |&theta_deg| crate::record::Point {
+                        beta_deg,
+                        theta_deg,
+                        ..*base
+                    })
+                })
+                .collect();
+            (pts, single)
+        }
     };
-    // An evaluation outside the formulation's domain names the point.
-    let at_point = |e: crate::Error| match e {
-        crate::Error::OutsideDomain {
-            formulation,
-            message,
-        } => crate::Error::OutsideDomain {
-            formulation,
-            message: format!("at beta = {beta} deg, theta = {theta} deg: {message}"),
-        },
-        e => e,
-    };
+    let mut records = Vec::with_capacity(points.len());
+    for (i, (p, r)) in points
+        .iter()
+        .zip(crate::record::grid(f, model.as_ref(), &points))
+        .enumerate()
+    {
+        let rec = r.map_err(|e| {
+            if single {
+                e
+            } else {
+                crate::Error::Invalid(format!(
+                    "point {i} (beta = {} deg, theta = {} deg, U = {} m/s): {e}",
+                    p.beta_deg, p.theta_deg, p.u
+                ))
+            }
+        })?;
+        records.push(rec);
+    }
     let cover = coefficients::Coverage::new(
         model.as_ref(),
-        [(
-            (crate::frames::wrap_beta_deg(beta), theta),
-            f.in_data_domain(&st).map_err(at_point)?,
-        )],
+        records
+            .iter()
+            .map(|r| ((r.beta_deg, r.theta_deg), r.in_data_domain)),
     );
     cover.check_strict(strict)?;
-    let rec = crate::record::matrices(f, &st, beta, theta).map_err(at_point)?;
-    let v = serde_json::to_value(&rec)
-        .map_err(|e| crate::Error::Invalid(format!("matrices record: {e}")))?;
-    Ok(Outcome::ok(format!("{v:#}\n")).warn(cover.warning("points")))
+    let text = match format {
+        MatricesFormat::Csv => crate::record::to_csv(&records)?,
+        MatricesFormat::Json => {
+            let v = if single {
+                serde_json::to_value(&records[0])
+            } else {
+                serde_json::to_value(&records)
+            }
+            .map_err(|e| crate::Error::Invalid(format!("matrices record: {e}")))?;
+            format!("{v:#}\n")
+        }
+    };
+    Ok(Outcome::ok(text).warn(cover.warning("points")))
 }
 
 fn formulations_cmd() -> String {
