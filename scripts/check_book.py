@@ -22,11 +22,13 @@
       such formulas must use $`...`$ (inline) or a ```math block (display),
       which skewwind-math.js renders verbatim.
 
-  check_book.py dom DUMP.html [--min N] [--label NAME]
+  check_book.py dom DUMP.html [--min N] [--label NAME] [--overflow]
       Checks a DOM dumped by `chromium --dump-dom` after KaTeX ran: at least
       N (default 1) elements with class "katex", no "katex-error", and no
       math delimiter ($, \\(, \\[) left over in the visible text outside
-      code, pre and class="nomath".
+      code, pre and class="nomath". With --overflow, also no display formula
+      marked data-overflow="CONTENT>BOX" by screenshot-book.sh's probe (wider
+      than its box: it runs off the page), and the probe must have run.
 
 Exit status 0 when clean, 1 with one line per problem on stderr otherwise.
 """
@@ -229,7 +231,25 @@ def check_html(book, src):
 LEFTOVER_RE = re.compile(r"\$|\\\(|\\\[")
 
 
-def check_dom(path, minimum, label):
+MEASURED_RE = re.compile(r'<html[^>]*data-overflow-measured="(\d+)"')
+ANNOTATION_RE = re.compile(r'<annotation encoding="application/x-tex">(.*?)</annotation>', re.S)
+
+
+def check_overflow(raw, label):
+    """Display formulas wider than their box, as marked by screenshot-book.sh's probe."""
+    if not MEASURED_RE.search(raw):
+        return ["%s: the overflow probe did not run (no data-overflow-measured)" % label]
+    problems = []
+    for m in re.finditer(r'data-overflow="(\d+)(?:&gt;|>)(\d+)"', raw):
+        content, box = int(m.group(1)), int(m.group(2))
+        tex = ANNOTATION_RE.search(raw, m.end())
+        what = norm(html.unescape(tex.group(1)))[:70] if tex else "?"
+        problems.append("%s: display formula %dpx wide in a %dpx box (runs off the page): %s..."
+                        % (label, content, box, what))
+    return problems
+
+
+def check_dom(path, minimum, label, overflow=False):
     with open(path, encoding="utf-8", errors="replace") as f:
         raw = f.read()
     tc = TextCollector(skip_classes={"katex", "katex-display", "katex-error", "nomath", "math-display"})
@@ -245,6 +265,8 @@ def check_dom(path, minimum, label):
     for m in LEFTOVER_RE.finditer(text):
         ctx = norm(text[max(0, m.start() - 40):m.end() + 40])
         problems.append("%s: unrendered maths delimiter %r in: ...%s..." % (label, m.group(0), ctx))
+    if overflow:
+        problems.extend(check_overflow(raw, label))
     return problems, n
 
 
@@ -316,17 +338,19 @@ def main(argv):
         problems, n = lint_rustdoc(argv[2:])
         what = "rustdoc maths: %d $-delimited formulas linted" % n
     elif len(argv) >= 3 and argv[1] == "dom":
-        minimum, label = 1, argv[2]
+        minimum, label, overflow = 1, argv[2], False
         rest = argv[3:]
         while rest:
-            if rest[0] == "--min":
+            if rest[0] == "--overflow":
+                overflow, rest = True, rest[1:]
+            elif rest[0] == "--min":
                 minimum, rest = int(rest[1]), rest[2:]
             elif rest[0] == "--label":
                 label, rest = rest[1], rest[2:]
             else:
                 sys.stderr.write("check_book.py: unknown argument %r\n" % rest[0])
                 return 2
-        problems, n = check_dom(argv[2], minimum, label)
+        problems, n = check_dom(argv[2], minimum, label, overflow)
         what = "%s: %d KaTeX formulas" % (label, n)
     else:
         sys.stderr.write(__doc__)

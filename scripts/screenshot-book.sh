@@ -9,14 +9,18 @@
 # 1200,1600) makes a taller picture, e.g. 1200,6000 for a whole long page. --check-dom dumps the DOM after the
 # page's scripts ran (--dump-dom) and runs scripts/check_book.py dom on it: at
 # least N (default 1) class="katex" elements, no katex-error, no leftover $
-# or \( in the visible text. Chromium: Debian's `chromium` (install with
-# scripts/install-tools.sh --with-chromium) or $CHROMIUM.
+# or \( in the visible text, and no display formula (.katex-display) wider than
+# its box (it would run off the page): the DOM is taken from a copy of the page
+# beside it with a measuring script appended, which marks each overflowing
+# display with data-overflow="CONTENT>BOX" (CSS px at the window width).
+# Chromium: Debian's `chromium` (install with scripts/install-tools.sh
+# --with-chromium) or $CHROMIUM.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BOOK="$ROOT/docs/book"
 
-usage() { sed -n '2,12p' "$0" >&2; exit 2; }
+usage() { sed -n '2,16p' "$0" >&2; exit 2; }
 
 mode=shot
 if [ "${1:-}" = "--check-dom" ]; then mode=dom; shift; fi
@@ -53,7 +57,8 @@ url="file://$file"
 profile="$(mktemp -d)"
 log="$(mktemp)"
 dom="$(mktemp)"
-trap 'rm -rf "$profile" "$log" "$dom"' EXIT
+probe=""
+trap 'rm -rf "$profile" "$log" "$dom" ${probe:+"$probe"}' EXIT
 flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
        --disable-background-networking --disable-component-update --disable-sync
        --disable-dev-shm-usage --hide-scrollbars --user-data-dir="$profile"
@@ -75,8 +80,38 @@ if [ "$mode" = shot ]; then
     [ -s "$out" ] || { cat "$log" >&2; echo "screenshot-book: no screenshot written" >&2; exit 1; }
     echo "screenshot-book: $url -> $out"
 else
+    # The measuring copy sits beside the page so its relative links (CSS, KaTeX) resolve.
+    probe="$(dirname "$file")/.skewwind-domcheck-$$-$(basename "$file")"
+    python3 - "$file" "$probe" <<'PY'
+import sys
+src, dst = sys.argv[1], sys.argv[2]
+html = open(src, encoding="utf-8").read()
+probe = '''<script>
+(function () {
+  function measure() {
+    var ds = document.querySelectorAll(".katex-display");
+    for (var i = 0; i < ds.length; i++) {
+      var d = ds[i], box = d.clientWidth, content = d.scrollWidth;
+      var k = d.querySelector(".katex-html");
+      if (k) content = Math.max(content, Math.ceil(k.getBoundingClientRect().width));
+      if (content > box + 1) d.setAttribute("data-overflow", content + ">" + box);
+    }
+    document.documentElement.setAttribute("data-overflow-measured", String(ds.length));
+  }
+  window.addEventListener("load", function () {
+    var ready = document.fonts && document.fonts.ready ? document.fonts.ready : Promise.resolve();
+    ready.then(function () { setTimeout(measure, 100); });
+  });
+})();
+</script>
+'''
+i = html.rfind("</body>")
+html = html[:i] + probe + html[i:] if i >= 0 else html + probe
+open(dst, "w", encoding="utf-8").write(html)
+PY
+    url="file://$probe"
     run --dump-dom "$url" >"$dom"
     [ -s "$dom" ] || { cat "$log" >&2; echo "screenshot-book: empty DOM dump" >&2; exit 1; }
     label="${file#"$BOOK"/}"
-    python3 "$ROOT/scripts/check_book.py" dom "$dom" --min "$min" --label "$label"
+    python3 "$ROOT/scripts/check_book.py" dom "$dom" --min "$min" --label "$label" --overflow
 fi

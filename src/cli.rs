@@ -145,6 +145,14 @@ pub enum Command {
         #[arg(long, default_value = "derivations/generated")]
         out: std::path::PathBuf,
     },
+    /// Write the figures of the derivation book (the wind-tunnel fits over their data, the
+    /// flutter derivatives against β, the bridge mode shapes) as SVG into a folder.
+    BookFigures {
+        /// Output folder (the book's is `derivations/figures`; its subfolders fits/,
+        /// flutter/ and modes/ are written, other files are left alone).
+        #[arg(long, default_value = "derivations/figures")]
+        out: std::path::PathBuf,
+    },
     /// Fit the wind-tunnel data (Costa 2023 Tables 13-19) and write a coefficient file.
     Fit {
         #[arg(long, help = DATA_HELP)]
@@ -442,6 +450,12 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
         }
         Command::Formulations => Ok(Outcome::ok(formulations_cmd())),
         Command::BookPages { out } => book_pages_cmd(&out),
+        Command::BookFigures { out } => {
+            let files = crate::figures::book_figures(&out)?;
+            Ok(Outcome::ok(
+                files.iter().map(|f| format!("wrote {f}\n")).collect(),
+            ))
+        }
         Command::Fit {
             data,
             model,

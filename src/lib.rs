@@ -36,6 +36,7 @@ pub mod cli;
 pub mod coefficients;
 pub mod compare;
 pub mod error;
+pub mod figures;
 pub mod flutter;
 pub mod formulation;
 pub mod frames;
