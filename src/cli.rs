@@ -162,6 +162,14 @@ pub enum Command {
         #[arg(long, default_value = "derivations/generated")]
         out: std::path::PathBuf,
     },
+    /// Write the figures of the derivation book (the wind-tunnel fits over their data, the
+    /// flutter derivatives against β, the bridge mode shapes) as SVG into a folder.
+    BookFigures {
+        /// Output folder (the book's is `derivations/figures`; its subfolders fits/,
+        /// flutter/ and modes/ are written, other files are left alone).
+        #[arg(long, default_value = "derivations/figures")]
+        out: std::path::PathBuf,
+    },
     /// Fit the wind-tunnel data (Costa 2023 Tables 13-19) and write a coefficient file.
     Fit {
         #[arg(long, help = DATA_HELP)]
@@ -199,6 +207,9 @@ pub enum Command {
     /// The frequency-domain buffeting response of the Bjørnafjord bridge (eqs 170–180,
     /// Sec. 5.6): per formulation and self-excited variant, over directions or storms.
     Response(Box<crate::response::cli::ResponseArgs>),
+    /// The aeroelastic stability of the Bjørnafjord bridge (issue 15): the critical mean
+    /// wind speed per direction, formulation and self-excited variant (quasi-steady).
+    Stability(Box<crate::stability::cli::StabilityArgs>),
     /// Print a formulation's quasi-static flutter derivatives over β = 0° … 180° at one θ
     /// (the same text the golden flutter tables pin).
     #[command(allow_negative_numbers = true)]
@@ -456,6 +467,12 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
         }
         Command::Formulations => Ok(Outcome::ok(formulations_cmd())),
         Command::BookPages { out } => book_pages_cmd(&out),
+        Command::BookFigures { out } => {
+            let files = crate::figures::book_figures(&out)?;
+            Ok(Outcome::ok(
+                files.iter().map(|f| format!("wrote {f}\n")).collect(),
+            ))
+        }
         Command::Fit {
             data,
             model,
@@ -492,6 +509,7 @@ pub fn run(cli: Cli) -> crate::Result<Outcome> {
             Ok(Outcome::ok(String::new()))
         }
         Command::Response(args) => Ok(Outcome::ok(crate::response::cli::run(*args)?)),
+        Command::Stability(args) => Ok(Outcome::ok(crate::stability::cli::run(*args)?)),
         Command::Table {
             table,
             coefficients,

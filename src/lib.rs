@@ -36,6 +36,7 @@ pub mod cli;
 pub mod coefficients;
 pub mod compare;
 pub mod error;
+pub mod figures;
 pub mod flutter;
 pub mod formulation;
 pub mod frames;
@@ -46,6 +47,7 @@ pub mod record;
 pub mod response;
 pub mod scalar;
 pub mod setting;
+pub mod stability;
 pub mod wind;
 pub mod windtunnel;
 
