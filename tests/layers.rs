@@ -28,6 +28,7 @@ const LAYERS: &[(&str, u32)] = &[
     ("approaches", 8),
     ("response", 8),
     ("nonlinearity", 8),
+    ("figures", 8),
     ("stability", 9),
     ("golden", 9),
     ("audit", 10),
