@@ -43,27 +43,7 @@ pub enum MatricesFormat {
     Csv,
 }
 
-/// The `--coefficients` help: every built-in model (a macro so that a command can append
-/// its own note with `concat!`).
-#[macro_export]
-macro_rules! models_help {
-    () => {
-        "Coefficient file (JSON) or built-in model name: example (an invented model that exercises \
-every term, ten times a real deck's drag), example-deck (a realistic closed-box deck under this \
-normalisation: C_y = 0.075 at B = 31 m, i.e. C_D = 0.66 on the depth D = 3.5 m), \
-bjornafjord-constrained, \
-bjornafjord-free, bjornafjord-2d, bjornafjord-cosine, author-2d-fit-cons (the thesis author's \
-own constrained fit). The fitted models carry their data domain and points outside it are \
-flagged as extrapolated; a polynomial file (schema version 1, e.g. example) carries none, so \
-nothing is flagged for it. The 2D formulations (costa2d, costa2d1d) and cosine read the model's \
-beta = 0 curves C_y, C_z, C_rx: a \"2d\" file gives them directly, a bivariate model its \
-beta = 0 curves (costa2d1d also |C_x(-90 deg, 0)|; a 2d file has none); a \"cosine\" file is \
-refused by them. `skewwind formulations` says what each formulation takes"
-    };
-}
-
-/// [`models_help!`] as a constant.
-pub const MODELS_HELP: &str = models_help!();
+pub use crate::coefficients::builtin::MODELS_HELP;
 
 const CONVENTION_HELP: &str = "Sign convention of the flutter derivatives: thesis (the Ls \
 components f_y, f_z, m_rx and Delta_y, Delta_z, Delta_rx), scanlan (D = f_y, L = f_z, M = -m_rx, \
@@ -242,10 +222,11 @@ pub enum Command {
     /// derivatives and the 18 entries of A_b,Gw of each, as printed (closed form) and by AD
     /// of its non-linear model (Jacobian), against the first one's Jacobian, with absolute
     /// and relative differences, over beta = 0 ... 180 deg and the given theta.
+    /// `--coefficients` takes several models, comma-separated or repeated (default: the
+    /// golden tables' two).
     #[command(allow_negative_numbers = true)]
     Compare {
-        #[arg(long, value_delimiter = ',', default_values = crate::compare::DEFAULT_MODELS,
-              help = concat!(models_help!(), "; comma-separated or repeated (default: the golden tables' two)"))]
+        #[arg(long, value_delimiter = ',', default_values = crate::compare::DEFAULT_MODELS, help = MODELS_HELP)]
         coefficients: Vec<String>,
         /// Formulation ids, comma-separated or repeated; the first is the reference
         /// (`skewwind formulations` lists them).
@@ -299,12 +280,12 @@ pub enum Command {
         u: f64,
     },
     /// Regenerate a golden table or a table of the derivation book (the same text the tests
-    /// pin).
+    /// pin). `--coefficients` is used by the a-b-gw table only.
     Table {
         /// Which table.
         #[arg(value_enum)]
         table: Table,
-        #[arg(long, default_value = "example", help = concat!(models_help!(), " (used by the a-b-gw table only)"))]
+        #[arg(long, default_value = "example", help = MODELS_HELP)]
         coefficients: String,
         /// Formulation id.
         #[arg(long, default_value = formulation::DEFAULT_ID)]

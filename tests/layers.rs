@@ -30,9 +30,9 @@ const LAYERS: &[(&str, u32)] = &[
     ("nonlinearity", 8),
     ("figures", 8),
     ("stability", 9),
-    ("golden", 9),
-    ("audit", 10),
-    ("cli", 11),
+    ("golden", 10),
+    ("audit", 11),
+    ("cli", 12),
 ];
 
 fn rank(module: &str) -> Option<u32> {

@@ -7,6 +7,20 @@ use super::{CoefficientModel, DynModel, Polynomial};
 use crate::error::Result;
 use std::sync::Arc;
 
+/// The `--coefficients` help of every command: every built-in model.
+pub const MODELS_HELP: &str =
+    "Coefficient file (JSON) or built-in model name: example (an invented model that exercises \
+every term, ten times a real deck's drag), example-deck (a realistic closed-box deck under this \
+normalisation: C_y = 0.075 at B = 31 m, i.e. C_D = 0.66 on the depth D = 3.5 m), \
+bjornafjord-constrained, \
+bjornafjord-free, bjornafjord-2d, bjornafjord-cosine, author-2d-fit-cons (the thesis author's \
+own constrained fit). The fitted models carry their data domain and points outside it are \
+flagged as extrapolated; a polynomial file (schema version 1, e.g. example) carries none, so \
+nothing is flagged for it. The 2D formulations (costa2d, costa2d1d) and cosine read the model's \
+beta = 0 curves C_y, C_z, C_rx: a \"2d\" file gives them directly, a bivariate model its \
+beta = 0 curves (costa2d1d also |C_x(-90 deg, 0)|; a 2d file has none); a \"cosine\" file is \
+refused by them. `skewwind formulations` says what each formulation takes";
+
 /// The names of the built-in models, in help order.
 pub const NAMES: [&str; 7] = [
     "example",

@@ -42,7 +42,7 @@ pub struct ResponseArgs {
     /// Buffeting formulation id (`skewwind formulations`).
     #[arg(long, default_value = formulation::DEFAULT_ID)]
     pub formulation: String,
-    #[arg(long, default_value = "bjornafjord-constrained", help = crate::cli::MODELS_HELP)]
+    #[arg(long, default_value = "bjornafjord-constrained", help = crate::coefficients::builtin::MODELS_HELP)]
     pub coefficients: String,
     /// Self-excited forces: none, 6dof, or `3dof-<formulation>` (3dof-costa, 3dof-zhu, …).
     #[arg(long, default_value = "6dof")]
