@@ -1,7 +1,6 @@
 //! The batch record function over 10⁴ points (`record::grid`, rayon on every core): the
-//! pure-Rust side of the Python package's speed figure (issue #18; the README's "From
-//! Python" benchmark row). `python/benchmarks/bench_matrices.py` times the same points
-//! through `skewwind.matrices` and through the CLI.
+//! pure-Rust side of the Python package's speed figure (issue #18, whose binding is on
+//! branch `python`, not yet landed).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use skewwind::coefficients;
