@@ -26,7 +26,7 @@ pub struct StabilityArgs {
     /// Buffeting formulation ids, comma-separated (default: the grid).
     #[arg(long, default_value = "costa3d,zhu,costa2d,cosine")]
     pub formulation: String,
-    /// Self-excited variants, comma-separated: 6dof, 3dof-<formulation>, or `supported`
+    /// Self-excited variants, comma-separated: 6dof, `3dof-<formulation>`, or `supported`
     /// (every variant with self-excited forces that each formulation supports). `none` has
     /// nothing to analyse and is an error.
     #[arg(long, default_value = "6dof")]
