@@ -348,3 +348,49 @@ fn quasi_steady_problem_scales_as_the_response_assembly() {
         "{e}"
     );
 }
+
+#[test]
+fn frequency_dependent_bridge_with_quasi_steady_derivatives_equals_3dof_costa() {
+    // The p-k route on the girder (each element's derivatives in its Ls, eqs 104–108,
+    // lumped and projected by the FD assembly) with costa3d's k-free quasi-steady
+    // derivatives at the elements' yaw: K cancels, so it must give the quasi-steady
+    // 3dof-costa critical speed of the response assembly, in normal and in skew wind.
+    use skewwind::formulation::Setting;
+    use skewwind::frames::MeanWind;
+    use skewwind::response::element::scanlan_derivatives;
+    use skewwind::stability::derivatives::QuasiSteady;
+    use skewwind::stability::direction::FdBridge;
+    use skewwind::stability::pk::pk_critical;
+    let problem = straight_girder();
+    let model = coefficients::load("bjornafjord-constrained").unwrap();
+    let costa = formulation::by_id("costa3d").unwrap();
+    for direction in [100.0, 130.0] {
+        let qs = girder_critical("costa3d", "3dof-costa", direction);
+        // the straight girder's elements share one yaw
+        let probe = FdBridge::new(
+            &problem,
+            &skewwind::stability::derivatives::FlatPlate,
+            Section::default(),
+            direction,
+        )
+        .unwrap();
+        let (b0, b1) = probe.beta_range();
+        assert!((b1 - b0).abs() < 1e-9);
+        let s = Setting {
+            wind: MeanWind::new(b0.to_radians(), 0.0, 10.0).unwrap(),
+            section: Section::default(),
+            model: model.as_ref(),
+        };
+        let src = QuasiSteady(scanlan_derivatives(costa, &s).unwrap());
+        let fd = FdBridge::new(&problem, &src, Section::default(), direction).unwrap();
+        let r = pk_critical(&fd, &opt(200.0)).unwrap();
+        let c = unstable(r.stability);
+        assert_eq!(c.kind, qs.kind);
+        assert!(
+            (c.u - qs.u).abs() < 1e-5 * qs.u,
+            "{direction}°: p-k {} vs quasi-steady 3dof-costa {}",
+            c.u,
+            qs.u
+        );
+    }
+}

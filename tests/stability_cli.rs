@@ -8,6 +8,7 @@ fn args(formulation: &str, variant: &str, directions: &str) -> StabilityArgs {
         formulation: formulation.into(),
         self_excited: variant.into(),
         coefficients: "bjornafjord-constrained".into(),
+        derivatives: None,
         directions: directions.into(),
         no_refine: false,
         u_max: 150.0,
@@ -44,6 +45,28 @@ fn bad_input_is_a_clear_error() {
     let mut a = args("costa3d", "6dof", "280");
     a.du = 0.0;
     assert!(err(a).contains("--du 0"));
+    // derivatives files: missing, malformed (file and row named)
+    let mut a = args("costa3d", "6dof", "280");
+    a.derivatives = Some("/nonexistent/derivatives.csv".into());
+    let e = err(a);
+    assert!(e.contains("/nonexistent/derivatives.csv"), "{e}");
+    let dir = std::env::temp_dir().join("skewwind-stability-cli-derivatives");
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("bad.csv");
+    let names = skewwind::formulation::scanlan::NAMES.join(",");
+    let zeros = vec!["0"; 18].join(",");
+    std::fs::write(
+        &f,
+        format!(
+            "u_red,{names}\n1,{zeros}\n2,{zeros}\n3,{}\n",
+            vec!["nan"; 18].join(",")
+        ),
+    )
+    .unwrap();
+    let mut a = args("costa3d", "6dof", "280");
+    a.derivatives = Some(f.display().to_string());
+    let e = err(a);
+    assert!(e.contains("bad.csv:4: P1 = nan is not finite"), "{e}");
 }
 
 #[test]

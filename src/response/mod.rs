@@ -383,9 +383,7 @@ pub fn assemble(
         elements.push(m);
     }
     let phi = &problem.base.phi;
-    let loaded: Vec<usize> = (0..ng)
-        .filter(|&node| (0..6).any(|d| (0..n).any(|k| phi[(6 * node + d, k)] != 0.0)))
-        .collect();
+    let loaded = loaded_nodes(phi);
     let nl = loaded.len();
     let g: [Mat<f64>; 3] = std::array::from_fn(|c| {
         Mat::from_fn(n, nl, |k, j| {
@@ -401,46 +399,58 @@ pub fn assemble(
         .collect();
     let dd = wind.decay_distances(&xi);
     let d: [Mat<f64>; 3] = std::array::from_fn(|c| Mat::from_fn(nl, nl, |i, j| dd[c][i * nl + j]));
-    let project = |blocks: &[Matrix6<f64>]| -> Mat<f64> {
-        let mut out = Mat::<f64>::zeros(n, n);
-        let mut pn = Mat::<f64>::zeros(6, n);
-        let mut kp = Mat::<f64>::zeros(6, n);
-        for &node in &loaded {
-            if blocks[node].iter().all(|x| *x == 0.0) {
-                continue;
-            }
-            for k in 0..n {
-                for dof in 0..6 {
-                    pn[(dof, k)] = phi[(6 * node + dof, k)];
-                }
-            }
-            let b = Mat::from_fn(6, 6, |i, j| blocks[node][(i, j)]);
-            matmul(
-                kp.as_mut(),
-                Accum::Replace,
-                b.as_ref(),
-                pn.as_ref(),
-                1.0,
-                Par::Seq,
-            );
-            matmul(
-                out.as_mut(),
-                Accum::Add,
-                pn.transpose(),
-                kp.as_ref(),
-                1.0,
-                Par::Seq,
-            );
-        }
-        out
-    };
     Ok(Assembled {
-        k_ae: project(&nodal_k),
-        c_ae: project(&nodal_c),
+        k_ae: project_nodal(phi, &loaded, &nodal_k),
+        c_ae: project_nodal(phi, &loaded, &nodal_c),
         elements,
         nodal_loads,
         load: WindLoad { g, d, wind: *wind },
     })
+}
+
+/// The girder nodes that some mode moves (rows of Φ not all zero).
+pub fn loaded_nodes(phi: &Mat<f64>) -> Vec<usize> {
+    let n = phi.ncols();
+    (0..phi.nrows() / 6)
+        .filter(|&node| (0..6).any(|d| (0..n).any(|k| phi[(6 * node + d, k)] != 0.0)))
+        .collect()
+}
+
+/// $`\Phi^T\,\mathrm{blk}(B_i)\,\Phi`$ of per-node 6 × 6 blocks over the `loaded` nodes (eqs 173–174
+/// projected on the modes).
+pub fn project_nodal(phi: &Mat<f64>, loaded: &[usize], blocks: &[Matrix6<f64>]) -> Mat<f64> {
+    let n = phi.ncols();
+    let mut out = Mat::<f64>::zeros(n, n);
+    let mut pn = Mat::<f64>::zeros(6, n);
+    let mut kp = Mat::<f64>::zeros(6, n);
+    for &node in loaded {
+        if blocks[node].iter().all(|x| *x == 0.0) {
+            continue;
+        }
+        for k in 0..n {
+            for dof in 0..6 {
+                pn[(dof, k)] = phi[(6 * node + dof, k)];
+            }
+        }
+        let b = Mat::from_fn(6, 6, |i, j| blocks[node][(i, j)]);
+        matmul(
+            kp.as_mut(),
+            Accum::Replace,
+            b.as_ref(),
+            pn.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        matmul(
+            out.as_mut(),
+            Accum::Add,
+            pn.transpose(),
+            kp.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+    }
+    out
 }
 
 /// The modal matrices of a run: structural plus aeroelastic, full or diagonal.

@@ -2,7 +2,9 @@
 //! direction, formulation and self-excited variant (issue 15 items 2 and 4), with CSV and
 //! SVG outputs.
 
-use super::direction::{analyse_direction, DirectionStability};
+use super::derivatives;
+use super::direction::{analyse_direction, analyse_direction_fd, DirectionStability};
+use super::pk::PkStability;
 use super::plot;
 use super::track::{track, SearchOptions, Stability};
 use crate::coefficients;
@@ -34,6 +36,11 @@ pub struct StabilityArgs {
     /// Coefficient file or built-in model.
     #[arg(long, default_value = "bjornafjord-constrained")]
     pub coefficients: String,
+    /// Frequency-dependent flutter derivatives: `theodorsen` (the flat plate) or a CSV file
+    /// (`derivations/stability.md` § 6: `u_red` or `K`, optional `beta_deg`, P1…A6, Scanlan
+    /// convention with h and L up). Adds the series `derivatives/<name>`, solved by p-k.
+    #[arg(long)]
+    pub derivatives: Option<String>,
     /// Cardinal directions the wind comes from (deg): `280`, `280,340` or the half-open
     /// range `A:B:S`. With a range, the two half-steps beside each series' minimum are added.
     #[arg(long, default_value = "0:360:10")]
@@ -166,14 +173,25 @@ pub const CSV_HEADER: &str = "formulation,variant,direction_deg,beta_g_deg,resul
 /// One line of `critical.csv` (modes 1-based; `modes_involved` = mode:participation down
 /// to 5 %).
 pub fn csv_line(pair: &Pair, r: &DirectionStability) -> String {
-    let head = format!(
-        "{},{},{},{:.6}",
+    csv_row(
         pair.formulation.info().id,
-        pair.variant.label(),
+        &pair.variant.label(),
         r.direction,
-        r.beta_g
-    );
-    match &r.stability {
+        r.beta_g,
+        &r.stability,
+    )
+}
+
+/// One line of `critical.csv` for the series `formulation`/`variant`.
+pub fn csv_row(
+    formulation: &str,
+    variant: &str,
+    direction: f64,
+    beta_g: f64,
+    stability: &Stability,
+) -> String {
+    let head = format!("{formulation},{variant},{direction},{beta_g:.6}");
+    match stability {
         Stability::Unstable(c) => {
             let modes: Vec<String> = c
                 .modes(0.05)
@@ -336,6 +354,11 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
     }
     let directions = wind::parse_directions(&a.directions)?;
     let pairs = pairs(&a.formulation, &a.self_excited)?;
+    let source = a
+        .derivatives
+        .as_deref()
+        .map(derivatives::load)
+        .transpose()?;
     let model = coefficients::load(&a.coefficients)?;
     create_dir(&a.out)?;
     let base = BridgeBase::thesis(a.modes)?;
@@ -367,13 +390,68 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
     for s in &mut series {
         s.sort_by(|a, b| a.direction.total_cmp(&b.direction));
     }
-    write_outputs(&a.out, &pairs, &series, &opt, a.modes, &model.model_name())
+    let fd = match &source {
+        Some(src) => {
+            let pb = progress(directions.len(), "directions (p-k)");
+            let rows: Vec<Result<FdRow>> = directions
+                .par_iter()
+                .map(|&d| {
+                    let r =
+                        analyse_direction_fd(&problem, src.as_ref(), Section::default(), d, &opt)
+                            .map(|(beta_g, r)| FdRow {
+                                direction: d,
+                                beta_g,
+                                result: r,
+                            })
+                            .map_err(|e| {
+                                Error::Invalid(format!("derivatives {} at {d}°: {e}", src.name()))
+                            });
+                    pb.inc(1);
+                    r
+                })
+                .collect();
+            pb.finish_and_clear();
+            Some(FdSeries {
+                name: src.name(),
+                rows: rows.into_iter().collect::<Result<Vec<_>>>()?,
+            })
+        }
+        None => None,
+    };
+    write_outputs(
+        &a.out,
+        &pairs,
+        &series,
+        fd.as_ref(),
+        &opt,
+        a.modes,
+        &model.model_name(),
+    )
+}
+
+/// One direction of the frequency-dependent series.
+pub struct FdRow {
+    /// The cardinal direction (deg).
+    pub direction: f64,
+    /// β_G (deg).
+    pub beta_g: f64,
+    /// The p-k result.
+    pub result: PkStability,
+}
+
+/// The frequency-dependent series of a run.
+pub struct FdSeries {
+    /// The derivatives' name (`theodorsen` or the file).
+    pub name: String,
+    /// Per direction, increasing.
+    pub rows: Vec<FdRow>,
 }
 
 fn write_outputs(
     out: &Path,
     pairs: &[Pair],
     series: &[SeriesRows],
+    fd: Option<&FdSeries>,
     opt: &SearchOptions,
     modes: usize,
     model: &str,
@@ -439,13 +517,58 @@ fn write_outputs(
             )),
         }
     }
+    if let Some(fd) = fd {
+        for r in &fd.rows {
+            csv.push_str(&csv_row(
+                "derivatives",
+                &fd.name,
+                r.direction,
+                r.beta_g,
+                &r.result.stability,
+            ));
+        }
+        let worst = fd
+            .rows
+            .iter()
+            .filter_map(|r| match &r.result.stability {
+                Stability::Unstable(c) => Some((r, c)),
+                Stability::Stable { .. } => None,
+            })
+            .min_by(|a, b| a.1.u.total_cmp(&b.1.u));
+        let from = fd
+            .rows
+            .iter()
+            .map(|r| r.result.u_start)
+            .fold(0.0f64, f64::max);
+        match worst {
+            Some((r, c)) => summary.push_str(&format!(
+                "| derivatives (p-k) | {} | {:.2} | {} | {} | {:.4} | {} |\n",
+                fd.name,
+                c.u,
+                r.direction,
+                c.kind.label(),
+                c.frequency_hz(),
+                c.root.dominant().0 + 1
+            )),
+            None => summary.push_str(&format!(
+                "| derivatives (p-k) | {} | stable up to {} | | | | |\n",
+                fd.name, opt.u_max
+            )),
+        }
+        if from > 1e-2 {
+            summary.push_str(&format!(
+                "\nThe p-k search starts at U = {from:.2} m/s: below it the highest mode's reduced \
+                 frequency is beyond the derivatives' range.\n"
+            ));
+        }
+    }
     write(&out.join("critical.csv"), &csv)?;
     // one polar panel per variant, one series per formulation; stable points at U_max
     let mut variants: Vec<String> = pairs.iter().map(|p| p.variant.label()).collect();
     variants.dedup();
     variants.sort();
     variants.dedup();
-    let panels: Vec<response::plot::Panel> = variants
+    let mut panels: Vec<response::plot::Panel> = variants
         .iter()
         .map(|v| response::plot::Panel {
             title: format!("critical U [m/s], {v} (stable drawn at U_max)"),
@@ -466,6 +589,25 @@ fn write_outputs(
                 .collect(),
         })
         .collect();
+    if let Some(fd) = fd {
+        panels.push(response::plot::Panel {
+            title: format!("critical U [m/s], p-k with {} (stable at U_max)", fd.name),
+            x_label: String::new(),
+            y_label: String::new(),
+            series: vec![(
+                fd.name.clone(),
+                fd.rows
+                    .iter()
+                    .map(|r| {
+                        (
+                            r.direction,
+                            r.result.stability.critical_u().unwrap_or(opt.u_max),
+                        )
+                    })
+                    .collect(),
+            )],
+        });
+    }
     response::plot::polar(
         &out.join("critical_polar.svg").display().to_string(),
         &format!("Critical mean wind speed against direction ({model}, {modes} modes)"),

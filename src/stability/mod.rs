@@ -32,16 +32,22 @@
 //!   sign change of $`\det\tilde K(U)`$;
 //! * [`section`] — the classic quasi-steady heave–torsion section and the Routh–Hurwitz
 //!   conditions of its quartic characteristic polynomial (the 2-DOF validation);
+//! * [`derivatives`], [`theodorsen`] — frequency-dependent flutter derivatives: a measured
+//!   table, Theodorsen's flat plate, and their matrices in each element's Ls (eqs 104–108);
+//! * [`pk`] — the frequency-dependent problem, its p-k iteration, and the k-method check;
 //! * [`direction`] — one mean wind direction of the bridge;
 //! * [`plot`] — the damping-vs-U figure;
 //! * [`cli`] — `skewwind stability`.
 
 pub mod cli;
+pub mod derivatives;
 pub mod direction;
 pub mod eigen;
+pub mod pk;
 pub mod plot;
 pub mod qs;
 pub mod section;
+pub mod theodorsen;
 pub mod trace;
 pub mod track;
 
