@@ -160,6 +160,7 @@ fn flat_plate_pk_equals_the_k_method_and_is_near_selberg() {
             let Stability::Unstable(q) = critical(&qs, &SearchOptions::default()).unwrap() else {
                 panic!("the QS section must flutter")
             };
+            eprintln!("QS flat plate section: {:.4} m/s", q.u);
             assert!(c.u > 1.5 * q.u, "flat plate {} vs QS {}", c.u, q.u);
         }
     }
