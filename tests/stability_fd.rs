@@ -339,3 +339,39 @@ fn derivative_files_with_errors_name_the_file_and_row() {
     let e = t.at(0.0, 1.0).unwrap_err().to_string();
     assert!(e.contains("yaw.csv") && e.contains("β range"), "{e}");
 }
+
+#[test]
+fn pk_damping_curves_cross_zero_at_the_critical_speed() {
+    use skewwind::stability::pk::pk_damping_curves;
+    let s = section(0.005);
+    let fd = FdSection::new(s, &FlatPlate).unwrap();
+    let opt = SearchOptions {
+        u_max: 300.0,
+        du: 2.0,
+        u_tol: 1e-7,
+    };
+    let Stability::Unstable(c) = pk_critical(&fd, &opt).unwrap().stability else {
+        panic!("the flat plate must flutter")
+    };
+    let us: Vec<f64> = (1..=60).map(|i| 1.2 * c.u * i as f64 / 60.0).collect();
+    let curves = pk_damping_curves(&fd, &us, 2.0).unwrap();
+    let f0 = c.root0.frequency_hz();
+    let (_, pts) = curves
+        .iter()
+        .find(|(f, _)| (f - f0).abs() < 1e-12)
+        .expect("the critical branch has a curve");
+    let cross = pts
+        .windows(2)
+        .find(|w| w[0].1 > 0.0 && w[1].1 <= 0.0)
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
+        .expect("the critical branch's damping crosses zero");
+    assert!(
+        (cross / c.u - 1.0).abs() < 5e-3,
+        "curve zero {cross} vs p-k {}",
+        c.u
+    );
+    // the damping is positive well below the critical speed on every branch
+    for (_, p) in &curves {
+        assert!(p.iter().filter(|x| x.0 < 0.8 * c.u).all(|x| x.1 > 0.0));
+    }
+}

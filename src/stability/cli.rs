@@ -3,8 +3,8 @@
 //! SVG outputs.
 
 use super::derivatives;
-use super::direction::{analyse_direction, analyse_direction_fd, DirectionStability};
-use super::pk::PkStability;
+use super::direction::{analyse_direction, analyse_direction_fd, DirectionStability, FdBridge};
+use super::pk::{pk_damping_curves, PkStability};
 use super::plot;
 use super::track::{track, SearchOptions, Stability};
 use crate::coefficients;
@@ -414,6 +414,8 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
             Some(FdSeries {
                 name: src.name(),
                 rows: rows.into_iter().collect::<Result<Vec<_>>>()?,
+                problem: &problem,
+                source: src.as_ref(),
             })
         }
         None => None,
@@ -440,18 +442,22 @@ pub struct FdRow {
 }
 
 /// The frequency-dependent series of a run.
-pub struct FdSeries {
+pub struct FdSeries<'a> {
     /// The derivatives' name (`theodorsen` or the file).
     pub name: String,
     /// Per direction, increasing.
     pub rows: Vec<FdRow>,
+    /// The bridge.
+    pub problem: &'a response::ResponseProblem,
+    /// The derivatives.
+    pub source: &'a dyn derivatives::DerivativeSource,
 }
 
 fn write_outputs(
     out: &Path,
     pairs: &[Pair],
     series: &[SeriesRows],
-    fd: Option<&FdSeries>,
+    fd: Option<&FdSeries<'_>>,
     opt: &SearchOptions,
     modes: usize,
     model: &str,
@@ -554,6 +560,51 @@ fn write_outputs(
                 "| derivatives (p-k) | {} | stable up to {} | | | | |\n",
                 fd.name, opt.u_max
             )),
+        }
+        if let Some((r, c)) = worst {
+            // the damping of the p-k branches against U at the critical direction: the
+            // critical branch and the five least damped others
+            let problem = fd.problem;
+            let src = fd.source;
+            let bridge = FdBridge::new(problem, src, Section::default(), r.direction)?;
+            let u_end = (1.25 * c.u).min(opt.u_max).max(c.u);
+            let n = 60;
+            let us: Vec<f64> = (1..=n).map(|i| u_end * i as f64 / n as f64).collect();
+            let mut curves = pk_damping_curves(&bridge, &us, opt.du)?;
+            let f0 = c.root0.frequency_hz();
+            curves.sort_by(|a, b| {
+                let ka = (a.0 - f0).abs() > 1e-12;
+                let kb = (b.0 - f0).abs() > 1e-12;
+                let ma = a.1.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+                let mb = b.1.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+                (ka, ma)
+                    .partial_cmp(&(kb, mb))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            curves.truncate(6);
+            let named: Vec<Curve> = curves
+                .into_iter()
+                .map(|(f, pts)| (format!("p-k branch from {f:.4} Hz"), pts))
+                .collect();
+            let mut dcsv = String::from("branch,u_mps,zeta_pct\n");
+            for (name, pts) in &named {
+                for (u, z) in pts {
+                    dcsv.push_str(&format!("\"{name}\",{u:.6},{z:.6e}\n"));
+                }
+            }
+            write(&out.join("damping_derivatives.csv"), &dcsv)?;
+            plot::damping_vs_u(
+                &out.join("damping_derivatives.svg").display().to_string(),
+                &format!(
+                    "p-k with {}: wind from {}°, U_crit = {:.2} m/s ({})",
+                    fd.name,
+                    dir_tag(r.direction),
+                    c.u,
+                    c.kind.label()
+                ),
+                &named,
+                Some(c.u),
+            )?;
         }
         if from > 1e-2 {
             summary.push_str(&format!(

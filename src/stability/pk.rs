@@ -248,6 +248,48 @@ fn step_all(p: &dyn FdProblem, cur: &[Branch], u: f64) -> Result<(Vec<Branch>, f
     Ok((out, worst))
 }
 
+/// A p-k damping curve: the branch's structural frequency (Hz) and its (U, ζ %) points.
+pub type PkCurve = (f64, Vec<(f64, f64)>);
+
+/// The p-k damping curves: for each oscillating structural branch (labelled by its
+/// structural frequency in Hz), the damping ratio ζ (%) of its converged root at each of the
+/// increasing speeds `us` (all > 0), followed from U = 0 with sub-steps of at most `du`. A
+/// branch dropped as over-damped ([`DROP_ZETA`]) ends where it was dropped.
+pub fn pk_damping_curves(p: &dyn FdProblem, us: &[f64], du: f64) -> Result<Vec<PkCurve>> {
+    let roots0 = state_eigen(p.structural())?;
+    let mut cur: Vec<Branch> = roots0
+        .iter()
+        .filter(|r| r.lambda.im > 0.0)
+        .map(|r| Branch {
+            root: r.clone(),
+            active: true,
+        })
+        .collect();
+    let mut out: Vec<PkCurve> = cur
+        .iter()
+        .map(|b| (b.root.frequency_hz(), Vec::new()))
+        .collect();
+    let mut u = 0.0f64;
+    for &target in us {
+        if target.partial_cmp(&u) != Some(std::cmp::Ordering::Greater) {
+            return Err(Error::Invalid(
+                "p-k damping curves: the speeds must be positive and increasing".into(),
+            ));
+        }
+        while u < target {
+            let next = (u + du).min(target);
+            cur = step_all(p, &cur, next)?.0;
+            u = next;
+        }
+        for (b, o) in cur.iter().zip(out.iter_mut()) {
+            if b.active {
+                o.1.push((u, 100.0 * b.root.zeta()));
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// The first instability of `p` below `opt.u_max` by the p-k iteration (module doc).
 /// Branches are the structural roots with $`\operatorname{Im}\lambda > 0`$; the structure must
 /// not be unstable at U = 0 (zero structural damping is allowed).
