@@ -104,3 +104,31 @@ fn refinement_adds_the_half_steps_beside_the_minimum() {
     let stable = [(0.0, None), (10.0, None)];
     assert!(refinement(&stable, 10.0).is_empty());
 }
+
+#[test]
+fn supported_keeps_only_variants_defined_under_skew() {
+    use skewwind::stability::cli::skew_pairs;
+    let model = skewwind::coefficients::load("bjornafjord-constrained").unwrap();
+    let all = pairs("costa3d", "supported").unwrap();
+    let labels = |p: &[skewwind::stability::cli::Pair]| -> Vec<String> {
+        p.iter().map(|p| p.label()).collect()
+    };
+    assert!(
+        labels(&all).contains(&"costa3d/3dof-normal".to_string()),
+        "{:?}",
+        labels(&all)
+    );
+    let kept = labels(&skew_pairs(all, model.as_ref()).unwrap());
+    assert!(!kept.iter().any(|l| l.ends_with("3dof-normal")), "{kept:?}");
+    for want in ["costa3d/6dof", "costa3d/3dof-costa", "costa3d/3dof-zhu"] {
+        assert!(kept.contains(&want.to_string()), "{kept:?}");
+    }
+    // named, it is a clear error
+    let e = skew_pairs(pairs("costa3d", "3dof-normal").unwrap(), model.as_ref())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("costa3d/3dof-normal") && e.contains("not defined under a skew wind"),
+        "{e}"
+    );
+}

@@ -75,6 +75,15 @@ pub struct Pair {
     pub formulation: &'static dyn DynFormulation,
     /// The self-excited variant.
     pub variant: Variant,
+    /// Whether it came from `supported` (and is dropped, not an error, where the girder's
+    /// skew is outside its self-excited formulation's domain).
+    pub expanded: bool,
+}
+
+impl std::fmt::Debug for Pair {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.label())
+    }
 }
 
 impl Pair {
@@ -120,6 +129,7 @@ pub fn pairs(formulations: &str, variants: &str) -> Result<Vec<Pair>> {
                 out.extend(supported.iter().map(|&variant| Pair {
                     formulation: f,
                     variant,
+                    expanded: true,
                 }));
                 continue;
             }
@@ -144,8 +154,53 @@ pub fn pairs(formulations: &str, variants: &str) -> Result<Vec<Pair>> {
             out.push(Pair {
                 formulation: f,
                 variant,
+                expanded: false,
             });
         }
+    }
+    Ok(out)
+}
+
+/// The yaw at which [`skew_pairs`] probes a variant's self-excited formulation (deg): the
+/// curved Bjørnafjord girder has about ±29° of yaw along it even at β_G = 0.
+pub const SKEW_PROBE_DEG: f64 = 30.0;
+
+/// The pairs whose self-excited forces are defined under a skew mean wind: a 3-DOF variant's
+/// formulation must accept β = [`SKEW_PROBE_DEG`] with `model` (`3dof-normal` does not: the
+/// normal-wind theory is defined at β = 0 and 180° only). A pair that fails is dropped when it
+/// came from `supported`, and is an error naming the formulation's domain when it was named.
+pub fn skew_pairs(pairs: Vec<Pair>, model: &dyn coefficients::DynModel) -> Result<Vec<Pair>> {
+    let wind = crate::frames::MeanWind::new(SKEW_PROBE_DEG.to_radians(), 0.0, 10.0)?;
+    let s = crate::formulation::Setting {
+        wind,
+        section: Section::default(),
+        model,
+    };
+    let mut out = Vec::with_capacity(pairs.len());
+    for p in pairs {
+        let Variant::Scanlan3(g) = p.variant else {
+            out.push(p);
+            continue;
+        };
+        match g.validate(&s) {
+            Ok(()) => out.push(p),
+            Err(_) if p.expanded => {}
+            Err(e) => {
+                return Err(Error::Invalid(format!(
+                    "{}: the self-excited forces of {} are not defined under a skew wind                      (domain of {}: {}; at β = {SKEW_PROBE_DEG}°: {e}); the curved girder has                      yaw along it at every direction",
+                    p.label(),
+                    p.variant.label(),
+                    g.info().id,
+                    g.info().domain
+                )))
+            }
+        }
+    }
+    if out.is_empty() {
+        return Err(Error::Invalid(
+            "no (formulation, variant) pair has self-excited forces defined under a skew wind"
+                .into(),
+        ));
     }
     Ok(out)
 }
@@ -360,6 +415,7 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
         .map(derivatives::load)
         .transpose()?;
     let model = coefficients::load(&a.coefficients)?;
+    let pairs = skew_pairs(pairs, model.as_ref())?;
     create_dir(&a.out)?;
     let base = BridgeBase::thesis(a.modes)?;
     let problem = base.problem(HydroDamping {
