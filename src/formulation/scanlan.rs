@@ -10,12 +10,14 @@
 //! $`A_{Scanlan,\dot\Delta,Ls} = T_{LsGw}\,A_{\dot\Delta,Gw}\,T_{GwLs}`$ (text after eq. 108, with
 //! the 6-DOF block transforms of eq. 43), laid out as
 //! ```math
+//! \begin{gathered}
 //! A_{Scanlan,\Delta,Ls} = \tfrac12\rho U^2k^2\begin{bmatrix}
 //! 0&0&0&0&0&0\\ 0&P_4^*&P_6^*&BP_3^*&0&0\\ 0&H_6^*&H_4^*&BH_3^*&0&0\\
-//! 0&BA_6^*&BA_4^*&B^2A_3^*&0&0\\ 0&0&0&0&0&0\\ 0&0&0&0&0&0\end{bmatrix},\quad
+//! 0&BA_6^*&BA_4^*&B^2A_3^*&0&0\\ 0&0&0&0&0&0\\ 0&0&0&0&0&0\end{bmatrix},\\
 //! A_{Scanlan,\dot\Delta,Ls} = \tfrac12\rho Uk\begin{bmatrix}
 //! 0&0&0&0&0&0\\ 0&BP_1^*&BP_5^*&B^2P_2^*&0&0\\ 0&BH_5^*&BH_1^*&B^2H_2^*&0&0\\
 //! 0&B^2A_5^*&B^2A_1^*&B^3A_2^*&0&0\\ 0&0&0&0&0&0\\ 0&0&0&0&0&0\end{bmatrix}
+//! \end{gathered}
 //! ```
 //! (eqs 107–108; rows and columns $`x, y, z, r_x, r_y, r_z`$ of Ls), with $`k = B\omega/U`$.
 //!

@@ -143,9 +143,11 @@ pub fn t_ls_lnw_product<D: Real>(theta_yz: D, side: f64) -> Matrix3<D> {
 
 /// Eq. (128) multiplied out: the columns are the Lnw axes in Ls,
 /// ```math
+/// \begin{gathered}
 /// T_{LsLnw} = \begin{bmatrix}0 & -S & 0\\ S\cos\theta_{yz} & 0 & -S\sin\theta_{yz}\\
-/// \sin\theta_{yz} & 0 & \cos\theta_{yz}\end{bmatrix},\qquad
+/// \sin\theta_{yz} & 0 & \cos\theta_{yz}\end{bmatrix},\\
 /// D = (0, S\cos\theta_{yz}, \sin\theta_{yz}),\ A = (-S, 0, 0),\ L = (0, -S\sin\theta_{yz}, \cos\theta_{yz}).
+/// \end{gathered}
 /// ```
 pub fn t_ls_lnw<D: Real>(theta_yz: D, side: f64) -> Matrix3<D> {
     let (st, ct) = (theta_yz.sin(), theta_yz.cos());

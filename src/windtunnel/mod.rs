@@ -577,10 +577,12 @@ pub const NORMAL_WIND_COLUMNS: [&str; 6] = ["theta_deg", "C_D", "C_L", "C_M", "D
 /// They are the Gw coefficients of eq. (4) with the drag renormalised by B, turned into the
 /// body axes Ls of eq. (206) by $`T_{LsGw}(0, \theta)`$ (eq. 49 at β = 0):
 /// ```math
-/// C_{Gw} = \Bigl[\tfrac{D}{B}C_D,\ 0,\ C_L,\ 0,\ C_M,\ 0\Bigr]^T,\qquad
+/// \begin{gathered}
+/// C_{Gw} = \Bigl[\tfrac{D}{B}C_D,\ 0,\ C_L,\ 0,\ C_M,\ 0\Bigr]^T,\\
 /// C_y = \cos\theta\,\tfrac{D}{B}C_D - \sin\theta\,C_L,\quad
-/// C_z = \sin\theta\,\tfrac{D}{B}C_D + \cos\theta\,C_L,\quad
+/// C_z = \sin\theta\,\tfrac{D}{B}C_D + \cos\theta\,C_L,\\
 /// C_{rx} = -C_M,\quad C_x = C_{ry} = C_{rz} = 0 .
+/// \end{gathered}
 /// ```
 /// The result is normalised by this `b`: run skewwind with `--b` equal to it. Returns
 /// [`COMPONENTS`]-ordered values. This is the only place a depth-normalised drag enters

@@ -34,17 +34,29 @@ pub fn derivatives_closed_form(s: &Setting) -> Result<FlutterDerivatives> {
 /// Eqs (109)–(117) from given Gw coefficients $`C`$ and derivatives $`C'^\beta`$, $`C'^\theta`$:
 ///
 /// ```math
-/// kP_1^* = C_{Xu}(-\cos^2\beta\cos^2\theta - 1) + C_{Yv}(2\cos^2\theta-1)\sin\beta\cos\beta/\cos\theta + C_{Zw}(1-\sin^2\theta\cos^2\beta)\tan\theta + C'^\beta_{Xu}\sin\beta\cos\beta - C'^\beta_{Yv}\sin^2\beta/\cos\theta - C'^\beta_{Zw}\sin\beta\cos\beta\tan\theta + C'^\theta_{Xu}\sin\theta\cos^2\beta\cos\theta - C'^\theta_{Yv}\sin\beta\sin\theta\cos\beta - C'^\theta_{Zw}\sin^2\theta\cos^2\beta
+/// \begin{aligned}
+/// kP_1^* ={}& C_{Xu}(-\cos^2\beta\cos^2\theta - 1) + C_{Yv}(2\cos^2\theta-1)\sin\beta\cos\beta/\cos\theta \\
+/// &+ C_{Zw}(1-\sin^2\theta\cos^2\beta)\tan\theta + C'^\beta_{Xu}\sin\beta\cos\beta - C'^\beta_{Yv}\sin^2\beta/\cos\theta \\
+/// &- C'^\beta_{Zw}\sin\beta\cos\beta\tan\theta + C'^\theta_{Xu}\sin\theta\cos^2\beta\cos\theta \\
+/// &- C'^\theta_{Yv}\sin\beta\sin\theta\cos\beta - C'^\theta_{Zw}\sin^2\theta\cos^2\beta
+/// \end{aligned}
 /// ```
 /// (109),
 ///
 /// ```math
-/// k^2P_3^* = C_{Yv}\sin\beta\cos\beta\tan\theta - C_{Zw}\sin^2\beta/\cos\theta - C'^\beta_{Xu}\sin\beta\sin\theta\cos\beta + C'^\beta_{Yv}\sin^2\beta\tan\theta + C'^\beta_{Zw}\sin\beta\sin\theta\cos\beta\tan\theta - C'^\theta_{Xu}\cos^2\beta\cos\theta + C'^\theta_{Yv}\sin\beta\cos\beta + C'^\theta_{Zw}\sin\theta\cos^2\beta
+/// \begin{aligned}
+/// k^2P_3^* ={}& C_{Yv}\sin\beta\cos\beta\tan\theta - C_{Zw}\sin^2\beta/\cos\theta - C'^\beta_{Xu}\sin\beta\sin\theta\cos\beta \\
+/// &+ C'^\beta_{Yv}\sin^2\beta\tan\theta + C'^\beta_{Zw}\sin\beta\sin\theta\cos\beta\tan\theta \\
+/// &- C'^\theta_{Xu}\cos^2\beta\cos\theta + C'^\theta_{Yv}\sin\beta\cos\beta + C'^\theta_{Zw}\sin\theta\cos^2\beta
+/// \end{aligned}
 /// ```
 /// (110),
 ///
 /// ```math
-/// kP_5^* = -C_{Xu}\sin\theta\cos\beta\cos\theta + 2C_{Yv}\sin\beta\sin\theta + C_{Zw}(\sin^2\theta+1)\cos\beta - C'^\theta_{Xu}\cos\beta\cos^2\theta + C'^\theta_{Yv}\sin\beta\cos\theta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta
+/// \begin{aligned}
+/// kP_5^* ={}& -C_{Xu}\sin\theta\cos\beta\cos\theta + 2C_{Yv}\sin\beta\sin\theta + C_{Zw}(\sin^2\theta+1)\cos\beta \\
+/// &- C'^\theta_{Xu}\cos\beta\cos^2\theta + C'^\theta_{Yv}\sin\beta\cos\theta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta
+/// \end{aligned}
 /// ```
 /// (111),
 ///
@@ -56,22 +68,39 @@ pub fn derivatives_closed_form(s: &Setting) -> Result<FlutterDerivatives> {
 /// (113),
 ///
 /// ```math
-/// kH_5^* = -C_{Xu}\sin\theta\cos\beta\cos\theta + C_{Zw}(\sin^2\theta-2)\cos\beta + C'^\beta_{Xu}\sin\beta\tan\theta + C'^\beta_{Zw}\sin\beta + C'^\theta_{Xu}\sin^2\theta\cos\beta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta
+/// \begin{aligned}
+/// kH_5^* ={}& -C_{Xu}\sin\theta\cos\beta\cos\theta + C_{Zw}(\sin^2\theta-2)\cos\beta + C'^\beta_{Xu}\sin\beta\tan\theta \\
+/// &+ C'^\beta_{Zw}\sin\beta + C'^\theta_{Xu}\sin^2\theta\cos\beta + C'^\theta_{Zw}\sin\theta\cos\beta\cos\theta
+/// \end{aligned}
 /// ```
 /// (114),
 ///
 /// ```math
-/// kA_1^* = C_{rXu}\sin\beta\sin\theta\cos\theta + 2C_{rYv}\sin\theta\cos\beta + C_{rZw}(\cos^2\theta-2)\sin\beta + C'^\theta_{rXu}\sin\beta\cos^2\theta + C'^\theta_{rYv}\cos\beta\cos\theta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\theta
+/// \begin{aligned}
+/// kA_1^* ={}& C_{rXu}\sin\beta\sin\theta\cos\theta + 2C_{rYv}\sin\theta\cos\beta + C_{rZw}(\cos^2\theta-2)\sin\beta \\
+/// &+ C'^\theta_{rXu}\sin\beta\cos^2\theta + C'^\theta_{rYv}\cos\beta\cos\theta \\
+/// &- C'^\theta_{rZw}\sin\beta\sin\theta\cos\theta
+/// \end{aligned}
 /// ```
 /// (115),
 ///
 /// ```math
-/// k^2A_3^* = -C_{rYv}\sin^2\beta\tan\theta - C_{rZw}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rXu}\sin^2\beta\sin\theta + C'^\beta_{rYv}\sin\beta\cos\beta\tan\theta - C'^\beta_{rZw}\sin^2\beta\sin\theta\tan\theta + C'^\theta_{rXu}\sin\beta\cos\beta\cos\theta + C'^\theta_{rYv}\cos^2\beta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\beta
+/// \begin{aligned}
+/// k^2A_3^* ={}& -C_{rYv}\sin^2\beta\tan\theta - C_{rZw}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rXu}\sin^2\beta\sin\theta \\
+/// &+ C'^\beta_{rYv}\sin\beta\cos\beta\tan\theta - C'^\beta_{rZw}\sin^2\beta\sin\theta\tan\theta \\
+/// &+ C'^\theta_{rXu}\sin\beta\cos\beta\cos\theta + C'^\theta_{rYv}\cos^2\beta - C'^\theta_{rZw}\sin\beta\sin\theta\cos\beta
+/// \end{aligned}
 /// ```
 /// (116),
 ///
 /// ```math
-/// kA_5^* = C_{rXu}\sin\beta\cos\beta\cos^2\theta + C_{rYv}(\sin^2\beta/\cos\theta + 2\cos^2\beta\cos\theta) + C_{rZw}\sin\beta\sin^2\theta\cos\beta\tan\theta - C'^\beta_{rXu}\sin^2\beta - C'^\beta_{rYv}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rZw}\sin^2\beta\tan\theta - C'^\theta_{rXu}\sin\beta\sin\theta\cos\beta\cos\theta - C'^\theta_{rYv}\sin\theta\cos^2\beta + C'^\theta_{rZw}\sin\beta\sin^2\theta\cos\beta
+/// \begin{aligned}
+/// kA_5^* ={}& C_{rXu}\sin\beta\cos\beta\cos^2\theta + C_{rYv}(\sin^2\beta/\cos\theta + 2\cos^2\beta\cos\theta) \\
+/// &+ C_{rZw}\sin\beta\sin^2\theta\cos\beta\tan\theta - C'^\beta_{rXu}\sin^2\beta \\
+/// &- C'^\beta_{rYv}\sin\beta\cos\beta/\cos\theta + C'^\beta_{rZw}\sin^2\beta\tan\theta \\
+/// &- C'^\theta_{rXu}\sin\beta\sin\theta\cos\beta\cos\theta - C'^\theta_{rYv}\sin\theta\cos^2\beta \\
+/// &+ C'^\theta_{rZw}\sin\beta\sin^2\theta\cos\beta
+/// \end{aligned}
 /// ```
 /// (117).
 pub fn closed_form_from_jet(beta: f64, theta: f64, j: &Jet) -> FlutterDerivatives {

@@ -37,29 +37,52 @@ pub enum P5Variant {
 /// $`M_\alpha, M_\gamma, M_\phi`$ and their derivatives at $`(\bar\beta, \bar\theta)`$ (written β, θ):
 ///
 /// ```math
-/// kP_1^* = -\Big[(2\cos^2\theta-1)\frac{\sin\beta\cos\beta}{\cos\theta}C + (1+\cos^2\beta\cos^2\theta)D - (\sin^2\beta+\cos^2\beta\cos^2\theta)\tan\theta\,L - \frac{\sin^2\beta}{\cos\theta}C'^{\beta} - \sin\beta\cos\beta\sin\theta\,C'^{\theta} - \sin\beta\cos\beta\,D'^{\beta} - \cos^2\beta\sin\theta\cos\theta\,D'^{\theta} + \sin\beta\cos\beta\tan\theta\,L'^{\beta} + \cos^2\beta\sin^2\theta\,L'^{\theta}\Big]
+/// \begin{aligned}
+/// kP_1^* = -\Big[& (2\cos^2\theta-1)\frac{\sin\beta\cos\beta}{\cos\theta}C + (1+\cos^2\beta\cos^2\theta)D \\
+/// &- (\sin^2\beta+\cos^2\beta\cos^2\theta)\tan\theta\,L - \frac{\sin^2\beta}{\cos\theta}C'^{\beta} \\
+/// &- \sin\beta\cos\beta\sin\theta\,C'^{\theta} - \sin\beta\cos\beta\,D'^{\beta} \\
+/// &- \cos^2\beta\sin\theta\cos\theta\,D'^{\theta} + \sin\beta\cos\beta\tan\theta\,L'^{\beta} \\
+/// &+ \cos^2\beta\sin^2\theta\,L'^{\theta}\Big]
+/// \end{aligned}
 /// ```
 /// ```math
 /// k^2P_3^* = -\big[\sin\beta\cos\beta\,C'^{\theta} + \cos^2\beta\cos\theta\,D'^{\theta} - \cos^2\beta\sin\theta\,L'^{\theta}\big]
 /// ```
 /// ```math
-/// kP_5^* = -\big[2\sin\beta\sin\theta\,C + \cos\beta\sin\theta\cos\theta\,D - (2-\cos^2\theta)\cos\beta\,L + \sin\beta\,X\,C'^{\theta} + \cos\beta\cos^2\theta\,D'^{\theta} - \cos\beta\sin\theta\cos\theta\,L'^{\theta}\big],\quad X = \cos\beta\ (\text{printed}),\ \cos\theta\ (\text{corrected})
+/// \begin{aligned}
+/// kP_5^* = -\big[& 2\sin\beta\sin\theta\,C + \cos\beta\sin\theta\cos\theta\,D - (2-\cos^2\theta)\cos\beta\,L + \sin\beta\,X\,C'^{\theta} \\
+/// &+ \cos\beta\cos^2\theta\,D'^{\theta} - \cos\beta\sin\theta\cos\theta\,L'^{\theta}\big], \\
+/// &X = \cos\beta\ (\text{printed}),\ \cos\theta\ (\text{corrected})
+/// \end{aligned}
 /// ```
 /// ```math
 /// kH_1^* = -\big[(2-\cos^2\theta)D + \cos^2\theta\,L'^{\theta} + \sin\theta\cos\theta\,(L + D'^{\theta})\big],\qquad
 /// k^2H_3^* = -\big[\cos\beta\sin\theta\,D'^{\theta} + \cos\beta\cos\theta\,L'^{\theta}\big]
 /// ```
 /// ```math
-/// kH_5^* = -\big[\cos\beta\sin\theta\cos\theta\,D + \cos\beta(1+\cos^2\theta)L - \sin\beta\tan\theta\,D'^{\beta} - \cos\beta\sin^2\theta\,D'^{\theta} - \sin\beta\,L'^{\beta} - \cos\beta\sin\theta\cos\theta\,L'^{\theta}\big]
+/// \begin{aligned}
+/// kH_5^* = -\big[& \cos\beta\sin\theta\cos\theta\,D + \cos\beta(1+\cos^2\theta)L - \sin\beta\tan\theta\,D'^{\beta} \\
+/// &- \cos\beta\sin^2\theta\,D'^{\theta} - \sin\beta\,L'^{\beta} - \cos\beta\sin\theta\cos\theta\,L'^{\theta}\big]
+/// \end{aligned}
 /// ```
 /// ```math
-/// kA_1^* = -\big[2\cos\beta\sin\theta\,M_\alpha - \sin\beta\sin\theta\cos\theta\,M_\gamma + (2-\cos^2\theta)\sin\beta\,M_\phi + \cos\beta\cos\theta\,M_\alpha'^{\theta} - \sin\beta\cos^2\theta\,M_\gamma'^{\theta} + \sin\beta\sin\theta\cos\theta\,M_\phi'^{\theta}\big]
+/// \begin{aligned}
+/// kA_1^* = -\big[& 2\cos\beta\sin\theta\,M_\alpha - \sin\beta\sin\theta\cos\theta\,M_\gamma + (2-\cos^2\theta)\sin\beta\,M_\phi \\
+/// &+ \cos\beta\cos\theta\,M_\alpha'^{\theta} - \sin\beta\cos^2\theta\,M_\gamma'^{\theta} \\
+/// &+ \sin\beta\sin\theta\cos\theta\,M_\phi'^{\theta}\big]
+/// \end{aligned}
 /// ```
 /// ```math
 /// k^2A_3^* = -\big[\cos^2\beta\,M_\alpha'^{\theta} - \sin\beta\cos\beta\cos\theta\,M_\gamma'^{\theta} + \sin\beta\cos\beta\sin\theta\,M_\phi'^{\theta}\big]
 /// ```
 /// ```math
-/// kA_5^* = -\Big[\frac{\sin^2\beta+2\cos^2\beta\cos^2\theta}{\cos\theta}M_\alpha - \sin\beta\cos\beta\cos^2\theta\,M_\gamma - \sin\beta\cos\beta\sin^2\theta\tan\theta\,M_\phi - \frac{\sin\beta\cos\beta}{\cos\theta}M_\alpha'^{\beta} - \cos^2\beta\sin\theta\,M_\alpha'^{\theta} + \sin^2\beta\,M_\gamma'^{\beta} + \sin\beta\cos\beta\sin\theta\cos\theta\,M_\gamma'^{\theta} - \sin^2\beta\tan\theta\,M_\phi'^{\beta} - \sin\beta\cos\beta\sin^2\theta\,M_\phi'^{\theta}\Big]
+/// \begin{aligned}
+/// kA_5^* = -\Big[& \frac{\sin^2\beta+2\cos^2\beta\cos^2\theta}{\cos\theta}M_\alpha - \sin\beta\cos\beta\cos^2\theta\,M_\gamma \\
+/// &- \sin\beta\cos\beta\sin^2\theta\tan\theta\,M_\phi - \frac{\sin\beta\cos\beta}{\cos\theta}M_\alpha'^{\beta} \\
+/// &- \cos^2\beta\sin\theta\,M_\alpha'^{\theta} + \sin^2\beta\,M_\gamma'^{\beta} \\
+/// &+ \sin\beta\cos\beta\sin\theta\cos\theta\,M_\gamma'^{\theta} - \sin^2\beta\tan\theta\,M_\phi'^{\beta} \\
+/// &- \sin\beta\cos\beta\sin^2\theta\,M_\phi'^{\theta}\Big]
+/// \end{aligned}
 /// ```
 ///
 /// and 0 for $`i = 2, 4, 6`$. A yaw beyond his range $`|\bar\beta| \le 90°`$ is refused

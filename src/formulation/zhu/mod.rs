@@ -275,9 +275,11 @@ fn apply_blocks(t: &Matrix3<f64>, v: &Vector6<f64>) -> Vector6<f64> {
 /// Ls → Zhu: $`C_{Zhu} = \boldsymbol P_6^T\,T_{GwLs}(\beta,\theta)\,C_{Ls}`$ (Costa's β; the result
 /// does not depend on $`s`$):
 /// ```math
-/// C_{C\bar q} = \cos\beta\,C_x + \sin\beta\,C_y,\quad
-/// C_{D\bar p} = -\sin\beta\cos\theta\,C_x + \cos\beta\cos\theta\,C_y + \sin\theta\,C_z,\quad
+/// \begin{gathered}
+/// C_{C\bar q} = \cos\beta\,C_x + \sin\beta\,C_y,\\
+/// C_{D\bar p} = -\sin\beta\cos\theta\,C_x + \cos\beta\cos\theta\,C_y + \sin\theta\,C_z,\\
 /// C_{L\bar h} = \sin\beta\sin\theta\,C_x - \cos\beta\sin\theta\,C_y + \cos\theta\,C_z,
+/// \end{gathered}
 /// ```
 /// and the same for the moments ($`C_{M\bar\alpha}, C_{M\bar\gamma}, C_{M\bar\phi}`$ from $`C_{rx}, C_{ry}, C_{rz}`$).
 pub fn zhu_from_ls(c_ls: &Vector6<f64>, beta: f64, theta: f64) -> Vector6<f64> {
