@@ -70,37 +70,45 @@ fn golden_critical_speeds_and_their_damping_traces() {
 
 #[test]
 fn critical_formulations_match_the_golden_speeds() {
-    // The committed grid of derivations/stability.md § 5 (a run of `skewwind stability
-    // --formulation costa3d,zhu,costa2d,cosine`): its costa3d rows equal the golden table's
-    // 6dof speeds, and zhu's 6dof forces give costa3d's speeds (his matrices are its
-    // Jacobians), so the figure and the tables of the page are the checked numbers.
+    // The committed grids of derivations/stability.md §§ 5–6 (runs of `skewwind stability`):
+    // their costa3d rows equal the golden table's 6dof speeds, and zhu's 6dof forces give
+    // costa3d's speeds (his matrices are its Jacobians), so the figures and the tables of
+    // the page are the checked numbers.
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/derivations/figures/stability");
-    let csv = std::fs::read_to_string(format!("{dir}/critical_formulations.csv")).unwrap();
     let golden = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/golden/stability_critical.snap"
     ))
     .unwrap();
-    let mut rows = std::collections::HashMap::new();
-    for line in csv.lines().skip(1) {
-        let c: Vec<&str> = line.split(',').collect();
-        rows.insert(
-            (c[0].to_string(), c[2].to_string()),
-            c[5].parse::<f64>().ok(),
-        );
+    let read = |name: &str| {
+        let csv = std::fs::read_to_string(format!("{dir}/{name}")).unwrap();
+        let mut rows = std::collections::HashMap::new();
+        for line in csv.lines().skip(1) {
+            let c: Vec<&str> = line.split(',').collect();
+            rows.insert(
+                (c[0].to_string(), c[2].to_string()),
+                c[5].parse::<f64>().ok(),
+            );
+        }
+        rows
+    };
+    // § 6's run carries the same quasi-steady costa3d series
+    for name in ["critical_formulations.csv", "critical_flat_plate.csv"] {
+        let rows = read(name);
+        let mut checked = 0;
+        for g in golden.lines().filter(|l| l.contains("variant=6dof ")) {
+            let d = field(g, "dir");
+            let u: f64 = field(g, "u_crit").parse().unwrap();
+            let grid = rows[&("costa3d".to_string(), d.to_string())].unwrap();
+            assert!(
+                (grid - u).abs() < 1e-4 * u,
+                "{name} dir {d}: grid {grid} vs golden {u}"
+            );
+            checked += 1;
+        }
+        assert_eq!(checked, 4);
     }
-    let mut checked = 0;
-    for g in golden.lines().filter(|l| l.contains("variant=6dof ")) {
-        let d = field(g, "dir");
-        let u: f64 = field(g, "u_crit").parse().unwrap();
-        let grid = rows[&("costa3d".to_string(), d.to_string())].unwrap();
-        assert!(
-            (grid - u).abs() < 1e-4 * u,
-            "dir {d}: grid {grid} vs golden {u}"
-        );
-        checked += 1;
-    }
-    assert_eq!(checked, 4);
+    let rows = read("critical_formulations.csv");
     let mut same = 0;
     for ((f, d), u) in &rows {
         if f == "zhu" {
