@@ -394,6 +394,9 @@ impl Table {
                 self.path
             )));
         }
+        if self.sets.len() == 1 {
+            return self.in_set(&self.sets[0], ured);
+        }
         let j = self
             .sets
             .partition_point(|s| s.beta_deg <= bd)
