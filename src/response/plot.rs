@@ -4,11 +4,13 @@
 use crate::error::{Error, Result};
 use plotters::prelude::*;
 
-fn perr(e: impl std::fmt::Display) -> Error {
+/// A plotting error as the library's error (shared with [`crate::stability::plot`]).
+pub(crate) fn perr(e: impl std::fmt::Display) -> Error {
     Error::Invalid(format!("plotting failed: {e}"))
 }
 
-const COLOURS: [RGBColor; 8] = [
+/// The series colours of the response and stability figures, in order.
+pub(crate) const COLOURS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),

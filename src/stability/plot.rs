@@ -1,23 +1,9 @@
 //! The damping-ratio-against-U figure (the polar figure of critical U against direction
 //! is [`crate::response::plot::polar`]).
 
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::response::plot::{perr, COLOURS};
 use plotters::prelude::*;
-
-fn perr(e: impl std::fmt::Display) -> Error {
-    Error::Invalid(format!("plotting failed: {e}"))
-}
-
-const COLOURS: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(255, 127, 14),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(23, 190, 207),
-];
 
 /// Damping ratio (%) against U for named curves, with a vertical line at `u_crit`.
 pub fn damping_vs_u(
