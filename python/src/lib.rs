@@ -566,6 +566,7 @@ fn bridge_modes(
 ) -> PyResult<ModesOut> {
     use skewwind::bridge::cli::{build_model, modes_table, ModelArgs};
     let args = ModelArgs {
+        model: None,
         added_mass,
         springs,
         axial_force,
