@@ -28,10 +28,11 @@ const LAYERS: &[(&str, u32)] = &[
     ("approaches", 8),
     ("response", 8),
     ("nonlinearity", 8),
+    ("figures", 8),
     ("stability", 9),
-    ("golden", 9),
-    ("audit", 10),
-    ("cli", 11),
+    ("golden", 10),
+    ("audit", 11),
+    ("cli", 12),
 ];
 
 fn rank(module: &str) -> Option<u32> {
