@@ -34,6 +34,9 @@ pub enum Error {
     /// A coefficient model asked for something it cannot give.
     #[error("coefficient model {model}: {message}")]
     Model { model: String, message: String },
+    /// A coefficient model that is neither a built-in name nor an existing file.
+    #[error("unknown coefficient model \"{spec}\": not a built-in model (valid: {valid}) and no file of that name")]
+    UnknownModel { spec: String, valid: String },
     /// A formulation id that is not in the list.
     #[error("unknown formulation \"{id}\" (valid: {valid})")]
     UnknownFormulation { id: String, valid: String },

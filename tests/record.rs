@@ -319,3 +319,23 @@ fn scanlan_wind_follows_the_side_the_wind_comes_from() {
     let e = "wind".parse::<Convention>().unwrap_err().to_string();
     assert!(e.contains("thesis, scanlan, scanlan-wind"), "{e}");
 }
+
+#[test]
+fn an_unknown_model_is_an_unknown_model_error_not_io() {
+    // neither a built-in name nor a file: UnknownModel (the Python package raises it as a
+    // ValueError), naming the spec and the built-in names
+    let Err(e) = coefficients::load("no-such-model") else {
+        panic!("an unknown model must fail")
+    };
+    assert!(
+        matches!(&e, skewwind::Error::UnknownModel { spec, valid }
+            if spec == "no-such-model" && valid.contains("example-deck")),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("\"no-such-model\""), "{e}");
+    // an existing path that cannot be read as a file (a directory) stays an I/O error
+    let Err(e) = coefficients::load("data") else {
+        panic!("a directory must fail")
+    };
+    assert!(matches!(e, skewwind::Error::Io { .. }), "{e:?}");
+}

@@ -28,6 +28,7 @@ from ._errors import (
     OutsideDomainError,
     ShapeError,
     UnknownFormulationError,
+    UnknownModelError,
 )
 from ._records import Matrices, matrices
 
@@ -119,6 +120,7 @@ __all__ = [
     "PanicException",
     "ShapeError",
     "UnknownFormulationError",
+    "UnknownModelError",
     "audit",
     "bridge",
     "fit",

@@ -36,6 +36,10 @@ class ModelError(InputError):
     """An unknown or malformed coefficient model."""
 
 
+class UnknownModelError(ModelError, LookupError):
+    """A model that is neither a built-in name nor an existing coefficient file."""
+
+
 class DataFileError(InputError):
     """A malformed wind-tunnel data file (names the file, line and column)."""
 
@@ -56,7 +60,6 @@ class IoError(Error, OSError):
     """A file that cannot be read or written."""
 
 
-
 __all__ = [
     "Error",
     "InputError",
@@ -65,6 +68,7 @@ __all__ = [
     "OutsideDomainError",
     "ExtrapolationError",
     "ModelError",
+    "UnknownModelError",
     "DataFileError",
     "FitError",
     "BridgeError",

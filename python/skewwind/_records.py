@@ -9,7 +9,7 @@ from . import _errors, _skewwind
 #: Keys given per point (an object array of dicts) because they may vary from point to
 #: point: ``notes`` (why a null entry is null) and ``flags`` (the formulation's notes on
 #: the point). Every other non-numeric key (labels, units, names) is given once when it is
-#: the same at every point, else per point.
+#: the same at every point, else per point. (The native module stacks these two keys so.)
 PER_POINT = ("notes", "flags")
 
 
@@ -118,7 +118,7 @@ def matrices(
     if not isinstance(model, _skewwind.Model):
         model = str(model)
     failures, columns = _skewwind.matrices_batch(
-        str(formulation), model, *flat, str(convention), list(PER_POINT), list(shape)
+        str(formulation), model, *flat, str(convention), list(shape)
     )
     if failures and errors == "raise":
         i, kind, message, at_point = failures[0]

@@ -2,9 +2,11 @@
 //!
 //! Every value comes from the library's own functions — [`skewwind::record::grid`] for
 //! `matrices` (so the Python records are bit-identical to the CLI's), `windtunnel::model::fit`,
-//! `audit::run_all` + `audit::report::json`, `bridge::cli::modes_table`. Records are
-//! converted generically through `serde_json::Value`, so keys the library adds later flow
-//! through without a change here. The pure-Python package `skewwind` (in `python/skewwind/`)
+//! `audit::run_all` + `audit::report::json`, `bridge::cli::modes_of` +
+//! `bridge::cli::report_json` (what `skewwind bridge modes --format json` prints). The
+//! records are stacked into columns straight from the record struct
+//! ([`skewwind::record::Matrices`]), one column per key of the CLI's JSON; the pytest suite
+//! checks the key set and every value against the CLI. The pure-Python package `skewwind` (in `python/skewwind/`)
 //! holds the exception hierarchy and turns the stacked columns into numpy arrays; a library
 //! error is raised as the class of `skewwind._errors` that [`error_kind`] names.
 
@@ -13,7 +15,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList, PyTuple};
 use serde_json::Value;
 use skewwind::error::BridgeError;
-use skewwind::record::Point;
+use skewwind::record::{Matrices, Point, Rows};
 use skewwind::Error;
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -33,6 +35,7 @@ fn error_kind(e: &Error) -> &'static str {
         Error::OutsideDomain { .. } | Error::ZhuYawOutOfRange { .. } => "OutsideDomainError",
         Error::Extrapolated { .. } => "ExtrapolationError",
         Error::CoefficientFile { .. } | Error::Model { .. } => "ModelError",
+        Error::UnknownModel { .. } => "UnknownModelError",
         Error::DataFile { .. } => "DataFileError",
         Error::Fit { .. } => "FitError",
         Error::Bridge(b) => match b {
@@ -165,129 +168,220 @@ fn defaults() -> (f64, f64, f64, &'static str) {
     )
 }
 
-/// A column of stacked records (see [`stack`]).
-enum Column {
-    /// Numbers (a JSON `null` inside, or a failed point, is NaN), `shape` per point.
+/// A column of stacked records (see [`stack_records`]).
+enum Column<'a> {
+    /// Numbers (a failed point, a `None` or a NaN is NaN), `shape` per point.
     Num { shape: Vec<usize>, data: Vec<f64> },
-    /// Booleans (a failed point or a `null` is false).
+    /// Booleans (a failed point or a `None` is false).
     Bool(Vec<bool>),
-    /// An object with the same keys at every point: column by column.
-    Map(BTreeMap<String, Column>),
+    /// A struct or map with the same keys at every point: column by column.
+    Map(BTreeMap<String, Column<'a>>),
     /// The same value at every point.
     Const(Value),
     /// A value per point (`None` at a failed point).
     PerPoint(Vec<Option<Value>>),
-    /// `null` at every point.
+    /// A string map per point (`notes`, `flags`; `None` at a failed point).
+    Dicts(Vec<Option<&'a BTreeMap<&'static str, String>>>),
+    /// `None` (JSON `null`) at every point.
     Null,
 }
 
-/// The shape of a JSON number tree (numbers, `null`s and nested arrays of equal length),
-/// `None` if `v` is not one. A `null` has no shape of its own (`Some(None)`).
-fn numeric_shape(v: &Value) -> Option<Option<Vec<usize>>> {
-    match v {
-        Value::Number(_) => Some(Some(Vec::new())),
-        Value::Null => Some(None),
-        Value::Array(items) => {
-            let mut inner: Option<Vec<usize>> = None;
-            for it in items {
-                match numeric_shape(it)? {
-                    None => {}
-                    Some(s) => match &inner {
-                        None => inner = Some(s),
-                        Some(t) if *t == s => {}
-                        Some(_) => return None,
-                    },
-                }
+/// The numbers of one record key over the points: `write` pushes a record's numbers
+/// (row-major) and returns their shape, or `None` where the record's value is `null`
+/// (the point then gets NaNs). A key that is `null` at every point is [`Column::Null`].
+fn numbers<'a>(
+    recs: &[Option<&'a Matrices>],
+    key: &str,
+    write: impl Fn(&'a Matrices, &mut Vec<f64>) -> Option<Vec<usize>>,
+) -> Result<Column<'a>, String> {
+    let mut scratch = Vec::new();
+    let Some(shape) = recs.iter().flatten().find_map(|r| {
+        scratch.clear();
+        write(r, &mut scratch)
+    }) else {
+        return Ok(Column::Null);
+    };
+    let n: usize = shape.iter().product();
+    let mut data = Vec::with_capacity(n * recs.len());
+    for r in recs {
+        let start = data.len();
+        match r.and_then(|r| write(r, &mut data)) {
+            Some(s) if s == shape => {}
+            Some(s) => {
+                return Err(format!(
+                    "{key}: shape {s:?} at one point, {shape:?} at another"
+                ))
             }
-            let inner = inner?;
-            let mut shape = vec![items.len()];
-            shape.extend(inner);
-            Some(Some(shape))
+            None => {
+                data.truncate(start);
+                data.extend(std::iter::repeat_n(f64::NAN, n));
+            }
         }
-        _ => None,
+    }
+    Ok(Column::Num { shape, data })
+}
+
+fn push_vec(v: &[f64], out: &mut Vec<f64>) -> Option<Vec<usize>> {
+    out.extend_from_slice(v);
+    Some(vec![v.len()])
+}
+
+fn push_rows(m: &[Vec<f64>], out: &mut Vec<f64>) -> Option<Vec<usize>> {
+    let cols = m.first().map_or(0, Vec::len);
+    for row in m {
+        if row.len() != cols {
+            return Some(vec![m.len(), row.len()]);
+        }
+        out.extend_from_slice(row);
+    }
+    Some(vec![m.len(), cols])
+}
+
+/// A value that is the same at every point ([`Column::Const`]), else one per point.
+fn same<'a, T: serde::Serialize + PartialEq>(
+    recs: &[Option<&'a Matrices>],
+    get: impl Fn(&'a Matrices) -> T,
+) -> Column<'a> {
+    let present: Vec<T> = recs.iter().flatten().map(|r| get(r)).collect();
+    let to_value = |v: &T| serde_json::to_value(v).unwrap_or(Value::Null);
+    match present.first() {
+        None => Column::Null,
+        Some(first) if present.iter().all(|v| v == first) => Column::Const(to_value(first)),
+        Some(_) => Column::PerPoint(recs.iter().map(|r| r.map(|r| to_value(&get(r)))).collect()),
     }
 }
 
-fn push_numbers(v: Option<&Value>, n: usize, out: &mut Vec<f64>) {
-    match v {
-        Some(Value::Number(x)) => out.push(x.as_f64().unwrap_or(f64::NAN)),
-        Some(Value::Array(items)) => {
-            let each = n / items.len().max(1);
-            for it in items {
-                push_numbers(Some(it), each, out);
+/// Stack the records (`None`: a failed point) key by key, straight from the record struct
+/// [`Matrices`] (no JSON tree per record): one column per JSON key of the CLI's record,
+/// named as the CLI names it. `python/tests/test_matrices.py` checks the key set and
+/// every value against the CLI's JSON, bit for bit; a field the library adds to
+/// [`Matrices`] without a column here fails that test.
+fn stack_records<'a>(recs: &[Option<&'a Matrices>]) -> Result<Column<'a>, String> {
+    let mut cols: BTreeMap<String, Column<'a>> = BTreeMap::new();
+    let mut put = |k: &str, c: Column<'a>| {
+        cols.insert(k.to_string(), c);
+    };
+    let scalar = |f: fn(&Matrices) -> f64| {
+        move |r: &'a Matrices, out: &mut Vec<f64>| {
+            out.push(f(r));
+            Some(Vec::new())
+        }
+    };
+    put("formulation", same(recs, |r| r.formulation.as_str()));
+    put(
+        "beta_deg",
+        numbers(recs, "beta_deg", scalar(|r| r.beta_deg))?,
+    );
+    put(
+        "theta_deg",
+        numbers(recs, "theta_deg", scalar(|r| r.theta_deg))?,
+    );
+    put("U", numbers(recs, "U", scalar(|r| r.U))?);
+    put("rho", numbers(recs, "rho", scalar(|r| r.rho))?);
+    put("B", numbers(recs, "B", scalar(|r| r.B))?);
+    put("H", numbers(recs, "H", scalar(|r| r.H))?);
+    put("components", same(recs, |r| r.components.as_slice()));
+    let domain: Vec<Option<bool>> = recs
+        .iter()
+        .map(|r| r.and_then(|r| r.in_data_domain))
+        .collect();
+    put(
+        "in_data_domain",
+        if domain.iter().all(Option::is_none) {
+            Column::Null
+        } else {
+            Column::Bool(domain.iter().map(|d| d.unwrap_or(false)).collect())
+        },
+    );
+    put("C_Ls", numbers(recs, "C_Ls", |r, o| push_vec(&r.C_Ls, o))?);
+    put(
+        "C_Ls_dbeta",
+        numbers(recs, "C_Ls_dbeta", |r, o| push_vec(&r.C_Ls_dbeta, o))?,
+    );
+    put(
+        "C_Ls_dtheta",
+        numbers(recs, "C_Ls_dtheta", |r, o| push_vec(&r.C_Ls_dtheta, o))?,
+    );
+    put(
+        "A_b_Gw_jacobian",
+        numbers(recs, "A_b_Gw_jacobian", |r, o| {
+            push_rows(&r.A_b_Gw_jacobian, o)
+        })?,
+    );
+    type Opt = fn(&Matrices) -> Option<&Rows>;
+    let optional: [(&str, Opt); 5] = [
+        ("A_b_Gw_closed_form", |r| r.A_b_Gw_closed_form.as_ref()),
+        ("A_delta_Gw_jacobian", |r| r.A_delta_Gw_jacobian.as_ref()),
+        ("A_delta_Gw_closed_form", |r| {
+            r.A_delta_Gw_closed_form.as_ref()
+        }),
+        ("A_deltadot_Gw_jacobian", |r| {
+            r.A_deltadot_Gw_jacobian.as_ref()
+        }),
+        ("A_deltadot_Gw_closed_form", |r| {
+            r.A_deltadot_Gw_closed_form.as_ref()
+        }),
+    ];
+    for (key, get) in optional {
+        put(key, numbers(recs, key, |r, o| push_rows(get(r)?, o))?);
+    }
+    let fd = match recs
+        .iter()
+        .flatten()
+        .find_map(|r| r.flutter_derivatives.as_ref())
+    {
+        None => Column::Null,
+        Some(first) => {
+            let mut m = BTreeMap::new();
+            for name in first.keys() {
+                let pair = |r: &'a Matrices| r.flutter_derivatives.as_ref()?.get(name).copied();
+                let mut d = BTreeMap::new();
+                d.insert(
+                    "jacobian".to_string(),
+                    numbers(recs, name, |r, o| {
+                        o.push(pair(r)?.jacobian);
+                        Some(Vec::new())
+                    })?,
+                );
+                d.insert(
+                    "closed_form".to_string(),
+                    numbers(recs, name, |r, o| {
+                        o.push(pair(r)?.closed_form?);
+                        Some(Vec::new())
+                    })?,
+                );
+                m.insert(name.to_string(), Column::Map(d));
             }
+            Column::Map(m)
         }
-        _ => out.extend(std::iter::repeat_n(f64::NAN, n)),
-    }
-}
-
-/// Stack the values of one key over the points (`None`: a failed point).
-fn stack(values: &[Option<&Value>], per_point: &[String], key: &str) -> Column {
-    let present: Vec<&Value> = values.iter().flatten().copied().collect();
-    if per_point.iter().any(|k| k == key) {
-        return Column::PerPoint(values.iter().map(|v| v.cloned()).collect());
-    }
-    if present.iter().all(|v| v.is_null()) {
-        return Column::Null;
-    }
-    let shapes: Option<Vec<Option<Vec<usize>>>> =
-        present.iter().map(|v| numeric_shape(v)).collect();
-    if let Some(shapes) = shapes {
-        let known: Vec<&Vec<usize>> = shapes.iter().flatten().collect();
-        if let Some(first) = known.first() {
-            if known.iter().all(|s| s == first) {
-                let shape = (*first).clone();
-                let n: usize = shape.iter().product();
-                let mut data = Vec::with_capacity(n * values.len());
-                for v in values {
-                    push_numbers(*v, n, &mut data);
-                }
-                return Column::Num { shape, data };
-            }
+    };
+    put("flutter_derivatives", fd);
+    put("k_scaling", same(recs, |r| r.k_scaling));
+    put("flutter_convention", same(recs, |r| r.flutter_convention));
+    put(
+        "notes",
+        Column::Dicts(recs.iter().map(|r| r.map(|r| &r.notes)).collect()),
+    );
+    put(
+        "flags",
+        Column::Dicts(recs.iter().map(|r| r.map(|r| &r.flags)).collect()),
+    );
+    // `K_labels` / `K_units` (flattened into the record): they depend on the convention
+    // only, so they are the same at every point of one call and converted once
+    if let Some(first) = recs.iter().flatten().next() {
+        for k in first.labels.keys() {
+            put(k, same(recs, |r| r.labels.get(k)));
+        }
+        for k in first.units.keys() {
+            put(k, same(recs, |r| r.units.get(k)));
         }
     }
-    if present.iter().all(|v| v.is_boolean() || v.is_null()) {
-        return Column::Bool(
-            values
-                .iter()
-                .map(|v| v.and_then(Value::as_bool).unwrap_or(false))
-                .collect(),
-        );
-    }
-    if let Some(Value::Object(first)) = present.first() {
-        let same_keys = present.iter().all(|v| match v {
-            Value::Object(o) => o.len() == first.len() && o.keys().eq(first.keys()),
-            _ => false,
-        });
-        if same_keys
-            && first
-                .values()
-                .any(|v| numeric_shape(v).is_some() || v.is_object())
-        {
-            use rayon::prelude::*;
-            // `per_point` names the record's own (top-level) keys
-            let pp: &[String] = if key.is_empty() { per_point } else { &[] };
-            let keys: Vec<&String> = first.keys().collect();
-            let cols: BTreeMap<String, Column> = keys
-                .par_iter()
-                .map(|k| {
-                    let sub: Vec<Option<&Value>> =
-                        values.iter().map(|v| v.and_then(|o| o.get(*k))).collect();
-                    ((*k).clone(), stack(&sub, pp, k))
-                })
-                .collect();
-            return Column::Map(cols);
-        }
-    }
-    if present.iter().all(|v| *v == present[0]) {
-        return Column::Const(present[0].clone());
-    }
-    Column::PerPoint(values.iter().map(|v| v.cloned()).collect())
+    Ok(Column::Map(cols))
 }
 
 /// A column as Python: `("num", bytes, shape)`, `("bool", bytes)`, `("map", dict)`,
 /// `("const", value)`, `("per_point", list)` or `None`.
-fn column_to_py(py: Python<'_>, c: &Column) -> PyResult<Py<PyAny>> {
+fn column_to_py(py: Python<'_>, c: &Column<'_>) -> PyResult<Py<PyAny>> {
     Ok(match c {
         Column::Num { shape, data } => {
             let bytes: Vec<u8> = data.iter().flat_map(|x| x.to_ne_bytes()).collect();
@@ -324,6 +418,22 @@ fn column_to_py(py: Python<'_>, c: &Column) -> PyResult<Py<PyAny>> {
             }
             ("per_point", l).into_pyobject(py)?.into_any().unbind()
         }
+        Column::Dicts(ds) => {
+            let l = PyList::empty(py);
+            for d in ds {
+                match d {
+                    Some(d) => {
+                        let pd = PyDict::new(py);
+                        for (k, v) in d.iter() {
+                            pd.set_item(*k, v)?;
+                        }
+                        l.append(pd)?
+                    }
+                    None => l.append(py.None())?,
+                }
+            }
+            ("per_point", l).into_pyobject(py)?.into_any().unbind()
+        }
         Column::Null => py.None(),
     })
 }
@@ -339,34 +449,6 @@ fn model_of(model: &Bound<'_, PyAny>) -> PyResult<Arc<dyn skewwind::coefficients
         )
     })?;
     skewwind::coefficients::load(&name).map_err(to_py)
-}
-
-/// Take the `_labels` / `_units` keys out of every record when they are the same at every
-/// point, and return them as JSON keys (`None`, and the records untouched, otherwise).
-fn shared_labels(
-    results: &mut [skewwind::Result<skewwind::record::Matrices>],
-) -> Option<Vec<(String, Value)>> {
-    let first = results.iter().find_map(|r| r.as_ref().ok())?;
-    let (labels, units) = (first.labels.clone(), first.units.clone());
-    let same = results
-        .iter()
-        .flatten()
-        .all(|r| r.labels == labels && r.units == units);
-    if !same {
-        return None;
-    }
-    for r in results.iter_mut().flatten() {
-        r.labels.clear();
-        r.units.clear();
-    }
-    let mut out = Vec::new();
-    for (k, v) in &labels {
-        out.push((k.clone(), serde_json::to_value(v).ok()?));
-    }
-    for (k, v) in &units {
-        out.push((k.clone(), serde_json::to_value(v).ok()?));
-    }
-    Some(out)
 }
 
 /// Flat index `i` of an array of `shape` as numpy spells it: `i` for 1-D, `(i, j)` else.
@@ -387,11 +469,11 @@ fn index_label(i: usize, shape: &[usize]) -> String {
 /// The records of `formulation` on `model` at the points (flat, equal-length lists), by
 /// `record::grid` with the GIL released. Returns `(errors, columns)`: `errors` lists
 /// `(flat index, class name, message, message naming the point by its index in `shape`)`
-/// of every failing point,
-/// `columns` the stacked records (see [`column_to_py`]), or `None` when every point failed.
+/// of every failing point, `columns` the stacked records (see [`stack_records`],
+/// [`column_to_py`]), or `None` when every point failed.
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
-#[pyo3(signature = (formulation, model, beta_deg, theta_deg, u, rho, b, h, convention, per_point, shape))]
+#[pyo3(signature = (formulation, model, beta_deg, theta_deg, u, rho, b, h, convention, shape))]
 fn matrices_batch(
     py: Python<'_>,
     formulation: &str,
@@ -403,7 +485,6 @@ fn matrices_batch(
     b: Vec<f64>,
     h: Vec<f64>,
     convention: &str,
-    per_point: Vec<String>,
     shape: Vec<usize>,
 ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
     let f = skewwind::formulation::by_id(formulation).map_err(to_py)?;
@@ -430,43 +511,28 @@ fn matrices_batch(
             convention: conv,
         })
         .collect();
+    let results = py.detach(|| skewwind::record::grid(f, m.as_ref(), &points));
     let (errors, column) = py.detach(|| {
-        use rayon::prelude::*;
-        let mut results = skewwind::record::grid(f, m.as_ref(), &points);
-        // The `_labels` / `_units` siblings depend on the convention only (one per call):
-        // when every record's equal the first's, convert them once, not per point (the
-        // conversion of 10^4 copies cost more than the records' numbers).
-        let shared = shared_labels(&mut results);
-        let values: Vec<Option<Value>> = results
-            .par_iter()
-            .map(|r| {
-                r.as_ref()
-                    .ok()
-                    .and_then(|rec| serde_json::to_value(rec).ok())
-            })
-            .collect();
         let mut errors = Vec::new();
-        for (i, r) in results.into_iter().enumerate() {
+        for (i, r) in results.iter().enumerate() {
             if let Err(e) = r {
-                let msg = e.to_string();
-                let at = skewwind::record::at_point(index_label(i, &shape), &points[i], &e);
-                errors.push((i, error_kind(&e), msg, at));
+                let at = skewwind::record::at_point(index_label(i, &shape), &points[i], e);
+                errors.push((i, error_kind(e), e.to_string(), at));
             }
         }
-        let refs: Vec<Option<&Value>> = values.iter().map(Option::as_ref).collect();
-        let column = if refs.iter().all(Option::is_none) {
-            None
+        let recs: Vec<Option<&Matrices>> = results.iter().map(|r| r.as_ref().ok()).collect();
+        let column = if recs.iter().all(Option::is_none) {
+            Ok(None)
         } else {
-            let mut c = stack(&refs, &per_point, "");
-            if let (Column::Map(cols), Some(shared)) = (&mut c, shared) {
-                for (k, v) in shared {
-                    cols.insert(k, Column::Const(v));
-                }
-            }
-            Some(c)
+            stack_records(&recs).map(Some)
         };
         (errors, column)
     });
+    let column = column.map_err(|e| {
+        pyo3::exceptions::PyRuntimeError::new_err(format!(
+            "skewwind bug: the records do not stack: {e}"
+        ))
+    })?;
     let cols = match &column {
         Some(c) => column_to_py(py, c)?,
         None => py.None(),
@@ -553,30 +619,34 @@ fn audit(py: Python<'_>, points: usize, seed: u64) -> PyResult<(Py<PyAny>, bool)
 /// What [`bridge_modes`] returns.
 type ModesOut = (Py<PyAny>, Vec<f64>, Py<PyAny>, (usize, usize));
 
-/// The bridge's modes: `(report, frequencies_hz, shapes_bytes, (n_dofs, n))` — the report is
-/// `skewwind bridge modes --format json`'s, the shapes mass-normalised over the full DOFs.
+/// The bridge's modes: `(report, frequencies_hz, shapes_bytes, (n_dofs, n))`. The report is
+/// `skewwind bridge modes --format json`'s, built by the same library functions
+/// (`bridge::cli::modes_of`, `bridge::cli::report_json`; `shapes` as `--shapes`); the
+/// shapes are the modes mass-normalised over the model's full DOFs.
 #[pyfunction]
-#[pyo3(signature = (n=100, added_mass=None, springs=false, axial_force=0.0))]
+#[pyo3(signature = (n=100, model=None, added_mass=None, springs=false, axial_force=0.0, shapes=false))]
 fn bridge_modes(
     py: Python<'_>,
     n: usize,
+    model: Option<String>,
     added_mass: Option<String>,
     springs: bool,
     axial_force: f64,
+    shapes: bool,
 ) -> PyResult<ModesOut> {
-    use skewwind::bridge::cli::{build_model, modes_table, ModelArgs};
+    use skewwind::bridge::cli::{modes_of, report_json, ModelArgs};
     let args = ModelArgs {
-        model: None,
+        model,
         added_mass,
         springs,
         axial_force,
     };
     let (report, freqs, shape, dims) = py
         .detach(|| -> Result<_, BridgeError> {
-            let model = build_model(&args)?;
-            let (modes, cmp, rows) = modes_table(&model, n)?;
-            let report = serde_json::json!({ "modes": rows, "clusters": cmp.clusters });
-            let freqs: Vec<f64> = (0..n).map(|k| modes.frequency_hz(k)).collect();
+            let (model, report) = modes_of(&args, n)?;
+            let json = report_json(&report, &model, shapes)?;
+            let freqs: Vec<f64> = report.rows.iter().map(|r| r.frequency_hz).collect();
+            let modes = &report.modes;
             let nd = modes.shapes.nrows();
             let mut data = Vec::with_capacity(nd * n);
             for r in 0..nd {
@@ -584,7 +654,7 @@ fn bridge_modes(
                     data.push(modes.shapes[(r, k)]);
                 }
             }
-            Ok((report, freqs, data, (nd, n)))
+            Ok((json, freqs, data, (nd, n)))
         })
         .map_err(bridge_to_py)?;
     let bytes: Vec<u8> = shape.iter().flat_map(|x| x.to_ne_bytes()).collect();

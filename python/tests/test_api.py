@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import json
+import pathlib
 
 import numpy as np
 import pytest
 
 import skewwind
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def test_formulations_are_the_cli_list(cli):
@@ -62,12 +65,33 @@ def test_bridge_modes_equal_cli(cli):
     js = json.loads(cli("bridge", "modes", "--n", 6, "--format", "json"))
     m = skewwind.bridge.modes(n=6)
     assert m.report == js
+    # the labelled report of the CLI: legend, units, thresholds, per-row flags, clusters
+    assert js["reference"] is True and len(js["legend"]) >= 4
+    assert js["units"]["frequency_hz"] == "Hz" and js["flag_thresholds"]["mac"] == 0.8
+    assert all("flags" in row and "mac" in row for row in m.report["modes"])
     np.testing.assert_array_equal(m.frequencies_hz, [row["frequency_hz"] for row in js["modes"]])
     np.testing.assert_array_equal(m.periods_s, [row["period_s"] for row in js["modes"]])
     assert m.shapes.shape[1] == 6 and m.shapes.shape[0] > 100
     assert (np.abs(m.shapes).max(axis=0) > 0).all()
+    assert 0.0 < m.frequencies_hz[0] < m.frequencies_hz[5]
     with pytest.raises(skewwind.BridgeInputError):
         skewwind.bridge.modes(n=0)
+
+
+def test_bridge_model_file_and_shapes_equal_cli(cli):
+    # a second model file (no reference: no comparison columns), with the girder shapes
+    path = ROOT / "data" / "bridge" / "examples" / "short-arc.json"
+    js = json.loads(cli("bridge", "modes", "--model", path, "--n", 4, "--format", "json", "--shapes"))
+    m = skewwind.bridge.modes(n=4, model=path, shapes=True)
+    assert m.report == js
+    assert js["reference"] is False and "mac" not in js["modes"][0]
+    assert set(js["shapes"]["dofs"]) == {"x", "y", "z", "rx", "ry", "rz"}
+    assert len(js["shapes"]["modes"]) == 4
+    np.testing.assert_array_equal(m.frequencies_hz, [row["frequency_hz"] for row in js["modes"]])
+    # a different model from the shipped one
+    assert m.frequencies_hz[0] != skewwind.bridge.modes(n=1).frequencies_hz[0]
+    with pytest.raises(skewwind.IoError, match="no-such-bridge.json"):
+        skewwind.bridge.modes(n=4, model="no-such-bridge.json")
 
 
 def _classic_quasisteady(cd, dcd, cl, dcl, cm, dcm):

@@ -119,17 +119,30 @@ def test_unknown_formulation(cli):
     )
 
 
-def test_unknown_model(tmp_path):
-    with pytest.raises(skewwind.Error) as e:
+def test_unknown_model(tmp_path, cli):
+    # neither a built-in name nor a file: a ValueError (not an OSError), naming the model
+    # and the built-in names, with the CLI's message
+    with pytest.raises(skewwind.UnknownModelError) as e:
         skewwind.load_model("no-such-model")
-    assert "no-such-model" in str(e.value)
-    with pytest.raises(skewwind.Error):
+    assert isinstance(e.value, ValueError) and isinstance(e.value, skewwind.ModelError)
+    assert isinstance(e.value, LookupError) and not isinstance(e.value, OSError)
+    msg = str(e.value)
+    assert msg.startswith('unknown coefficient model "no-such-model": not a built-in model (valid: example,')
+    assert "example-deck" in msg
+    assert msg in cli_error(cli, "matrices", "--beta", 0, "--theta", 0, "--u", 20, "--coefficients", "no-such-model")
+    with pytest.raises(ValueError, match="no-such-model"):
         skewwind.matrices(0.0, 0.0, 20.0, "no-such-model")
+    with pytest.raises(skewwind.UnknownModelError):
+        skewwind.matrices([0.0, 1.0], 0.0, 20.0, tmp_path / "missing.json")
     bad = tmp_path / "bad.json"
     bad.write_text("{ not json")
     with pytest.raises(skewwind.ModelError) as e:
         skewwind.load_model(bad)
     assert isinstance(e.value, ValueError) and str(bad) in str(e.value)
+    assert not isinstance(e.value, skewwind.UnknownModelError)
+    # an existing path that is not a readable file stays an I/O error
+    with pytest.raises(skewwind.IoError):
+        skewwind.load_model(tmp_path)
 
 
 def test_panic_is_panic_exception_not_error():

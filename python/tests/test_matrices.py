@@ -65,6 +65,7 @@ def assert_record_equal(js, rec, idx, path=""):
 CASES = [
     # (formulation, model, beta, theta, U, extra CLI args / python kwargs)
     ("costa3d", "example", 30.0, 5.0, 20.0, {}),
+    ("costa3d", "example-deck", 25.0, 3.0, 30.0, {"convention": "scanlan-wind"}),
     ("costa3d", "bjornafjord-constrained", -135.0, -3.0, 35.0, {"convention": "scanlan-wind"}),
     ("normal", "example", 0.0, 4.0, 25.0, {}),
     ("costa2d", "bjornafjord-2d", 60.0, 2.0, 30.0, {"convention": "scanlan"}),

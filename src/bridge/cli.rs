@@ -292,6 +292,16 @@ pub fn modes_report(
     })
 }
 
+/// The model of the CLI options `args` (`--model`, `--added-mass`, …) and its first `n`
+/// modes, compared with the model file's reference when it has one: what `skewwind bridge
+/// modes` and the Python package's `skewwind.bridge.modes` both report.
+pub fn modes_of(args: &ModelArgs, n: usize) -> Result<(BridgeModel, ModesReport), BridgeError> {
+    let file = load_model_file(args.model.as_deref())?;
+    let model = build_model_from(&file, args)?;
+    let report = modes_report(&model, n, file.reference.as_ref())?;
+    Ok((model, report))
+}
+
 /// Compute the modes and their comparison with the shipped model's reference (the
 /// author's modes): `(modes, comparison, rows)`. [`modes_report`] takes any reference.
 pub fn modes_table(
@@ -398,6 +408,89 @@ fn json_err(source: serde_json::Error) -> BridgeError {
         path: "<stdout>".into(),
         source,
     }
+}
+
+/// The JSON of a modes report (what `skewwind bridge modes --format json` prints and the
+/// Python package's `skewwind.bridge.modes(...).report` is): `reference`, the column
+/// `legend`, `units`, `flag_thresholds`, the `modes` rows (without the comparison columns
+/// when there is no reference), the `clusters` of the comparison and, with `shapes`, the
+/// labelled girder mode shapes.
+pub fn modes_json(
+    rows: &[ModeRow],
+    cmp: Option<&Comparison>,
+    shapes: Option<&GirderShapes>,
+) -> Result<serde_json::Value, BridgeError> {
+    let mut modes = serde_json::to_value(rows).map_err(json_err)?;
+    if cmp.is_none() {
+        if let Some(a) = modes.as_array_mut() {
+            for m in a.iter_mut().filter_map(|m| m.as_object_mut()) {
+                for k in [
+                    "reference_mode",
+                    "reference_frequency_hz",
+                    "rel_error",
+                    "mac",
+                    "subspace_mac",
+                    "flags",
+                ] {
+                    m.remove(k);
+                }
+            }
+        }
+    }
+    let mut v = serde_json::json!({
+        "reference": cmp.is_some(),
+        "legend": legend_lines(cmp.is_some()),
+        "units": {
+            "frequency_hz": "Hz", "period_s": "s", "reference_frequency_hz": "Hz",
+            "rel_error": "1 (f/f_ref - 1)", "mac": "1", "subspace_mac": "1"
+        },
+        "flag_thresholds": { "rel_error": FLAG_REL_ERROR, "mac": FLAG_MAC },
+        "modes": modes,
+    });
+    if let Some(cmp) = cmp {
+        v["clusters"] = serde_json::to_value(&cmp.clusters).map_err(json_err)?;
+    }
+    if let Some(sh) = shapes {
+        let per_mode: Vec<serde_json::Value> = rows
+            .iter()
+            .enumerate()
+            .map(|(k, r)| {
+                let mut m = serde_json::json!({
+                    "mode": r.mode,
+                    "frequency_hz": r.frequency_hz,
+                    "period_s": r.period_s,
+                });
+                for (i, dof) in SHAPE_DOFS.iter().enumerate() {
+                    m[*dof] = sh.shapes[k].iter().map(|d| d[i]).collect();
+                }
+                m
+            })
+            .collect();
+        v["shapes"] = serde_json::json!({
+            "axes": "girder local nodal axes: x along the girder (South to North), y = Z cross x (horizontal), z = x cross y (up); rx, ry, rz rotations about them",
+            "normalisation": "mass-normalised: phi^T M phi = 1 over the full model",
+            "dofs": SHAPE_DOFS,
+            "units": {
+                "x": "m kg^-1/2", "y": "m kg^-1/2", "z": "m kg^-1/2",
+                "rx": "rad kg^-1/2", "ry": "rad kg^-1/2", "rz": "rad kg^-1/2",
+                "node_arc_m": "m", "node_xyz_m": "m"
+            },
+            "node_arc_m": sh.node_arc_m,
+            "node_xyz_m": sh.node_xyz_m,
+            "modes": per_mode,
+        });
+    }
+    Ok(v)
+}
+
+/// [`modes_json`] of `report`, with the girder shapes of its modes when `shapes`.
+pub fn report_json(
+    report: &ModesReport,
+    model: &BridgeModel,
+    shapes: bool,
+) -> Result<serde_json::Value, BridgeError> {
+    let sh = shapes.then(|| girder_shapes(model, &report.modes, report.rows.len()));
+    modes_json(&report.rows, report.comparison.as_ref(), sh.as_ref())
 }
 
 fn format_rows(
@@ -510,66 +603,7 @@ fn format_rows(
             }
         }
         (Format::Json, _) => {
-            let mut modes = serde_json::to_value(rows).map_err(json_err)?;
-            if cmp.is_none() {
-                if let Some(a) = modes.as_array_mut() {
-                    for m in a.iter_mut().filter_map(|m| m.as_object_mut()) {
-                        for k in [
-                            "reference_mode",
-                            "reference_frequency_hz",
-                            "rel_error",
-                            "mac",
-                            "subspace_mac",
-                            "flags",
-                        ] {
-                            m.remove(k);
-                        }
-                    }
-                }
-            }
-            let mut v = serde_json::json!({
-                "reference": cmp.is_some(),
-                "legend": legend_lines(cmp.is_some()),
-                "units": {
-                    "frequency_hz": "Hz", "period_s": "s", "reference_frequency_hz": "Hz",
-                    "rel_error": "1 (f/f_ref - 1)", "mac": "1", "subspace_mac": "1"
-                },
-                "flag_thresholds": { "rel_error": FLAG_REL_ERROR, "mac": FLAG_MAC },
-                "modes": modes,
-            });
-            if let Some(cmp) = cmp {
-                v["clusters"] = serde_json::to_value(&cmp.clusters).map_err(json_err)?;
-            }
-            if let Some(sh) = shapes {
-                let per_mode: Vec<serde_json::Value> = rows
-                    .iter()
-                    .enumerate()
-                    .map(|(k, r)| {
-                        let mut m = serde_json::json!({
-                            "mode": r.mode,
-                            "frequency_hz": r.frequency_hz,
-                            "period_s": r.period_s,
-                        });
-                        for (i, dof) in SHAPE_DOFS.iter().enumerate() {
-                            m[*dof] = sh.shapes[k].iter().map(|d| d[i]).collect();
-                        }
-                        m
-                    })
-                    .collect();
-                v["shapes"] = serde_json::json!({
-                    "axes": "girder local nodal axes: x along the girder (South to North), y = Z cross x (horizontal), z = x cross y (up); rx, ry, rz rotations about them",
-                    "normalisation": "mass-normalised: phi^T M phi = 1 over the full model",
-                    "dofs": SHAPE_DOFS,
-                    "units": {
-                        "x": "m kg^-1/2", "y": "m kg^-1/2", "z": "m kg^-1/2",
-                        "rx": "rad kg^-1/2", "ry": "rad kg^-1/2", "rz": "rad kg^-1/2",
-                        "node_arc_m": "m", "node_xyz_m": "m"
-                    },
-                    "node_arc_m": sh.node_arc_m,
-                    "node_xyz_m": sh.node_xyz_m,
-                    "modes": per_mode,
-                });
-            }
+            let v = modes_json(rows, cmp, shapes)?;
             s = serde_json::to_string_pretty(&v).map_err(json_err)?;
             s.push('\n');
         }
@@ -591,9 +625,7 @@ pub fn run(args: BridgeArgs) -> Result<(), BridgeError> {
                     "--shapes needs --format json or --format csv".into(),
                 ));
             }
-            let file = load_model_file(model.model.as_deref())?;
-            let m = build_model_from(&file, &model)?;
-            let report = modes_report(&m, n, file.reference.as_ref())?;
+            let (m, report) = modes_of(&model, n)?;
             print!("{}", format_report(&report, &m, format, shapes)?);
             Ok(())
         }

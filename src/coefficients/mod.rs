@@ -355,9 +355,18 @@ pub fn load(spec: &str) -> Result<std::sync::Arc<dyn DynModel>> {
     if let Some(m) = builtin::by_name(spec) {
         return m;
     }
-    let text = std::fs::read_to_string(spec).map_err(|source| Error::Io {
-        path: spec.to_string(),
-        source,
+    let text = std::fs::read_to_string(spec).map_err(|source| {
+        if source.kind() == std::io::ErrorKind::NotFound {
+            Error::UnknownModel {
+                spec: spec.to_string(),
+                valid: builtin::NAMES.join(", "),
+            }
+        } else {
+            Error::Io {
+                path: spec.to_string(),
+                source,
+            }
+        }
     })?;
     from_json_str(&text, spec)
 }
