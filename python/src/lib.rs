@@ -15,6 +15,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList, PyTuple};
 use serde_json::Value;
 use skewwind::error::BridgeError;
+use skewwind::formulation::scanlan::Convention;
 use skewwind::record::{Matrices, Point, Rows};
 use skewwind::Error;
 use std::collections::BTreeMap;
@@ -242,11 +243,12 @@ fn same<'a, T: serde::Serialize + PartialEq>(
     recs: &[Option<&'a Matrices>],
     get: impl Fn(&'a Matrices) -> T,
 ) -> Column<'a> {
-    let present: Vec<T> = recs.iter().flatten().map(|r| get(r)).collect();
     let to_value = |v: &T| serde_json::to_value(v).unwrap_or(Value::Null);
-    match present.first() {
+    match recs.iter().flatten().next().map(|r| get(r)) {
         None => Column::Null,
-        Some(first) if present.iter().all(|v| v == first) => Column::Const(to_value(first)),
+        Some(first) if recs.iter().flatten().all(|r| get(r) == first) => {
+            Column::Const(to_value(&first))
+        }
         Some(_) => Column::PerPoint(recs.iter().map(|r| r.map(|r| to_value(&get(r)))).collect()),
     }
 }
@@ -256,7 +258,10 @@ fn same<'a, T: serde::Serialize + PartialEq>(
 /// named as the CLI names it. `python/tests/test_matrices.py` checks the key set and
 /// every value against the CLI's JSON, bit for bit; a field the library adds to
 /// [`Matrices`] without a column here fails that test.
-fn stack_records<'a>(recs: &[Option<&'a Matrices>]) -> Result<Column<'a>, String> {
+fn stack_records<'a>(
+    recs: &[Option<&'a Matrices>],
+    conv: Convention,
+) -> Result<Column<'a>, String> {
     let mut cols: BTreeMap<String, Column<'a>> = BTreeMap::new();
     let mut put = |k: &str, c: Column<'a>| {
         cols.insert(k.to_string(), c);
@@ -366,15 +371,21 @@ fn stack_records<'a>(recs: &[Option<&'a Matrices>]) -> Result<Column<'a>, String
         "flags",
         Column::Dicts(recs.iter().map(|r| r.map(|r| &r.flags)).collect()),
     );
-    // `K_labels` / `K_units` (flattened into the record): they depend on the convention
-    // only, so they are the same at every point of one call and converted once
-    if let Some(first) = recs.iter().flatten().next() {
-        for k in first.labels.keys() {
-            put(k, same(recs, |r| r.labels.get(k)));
-        }
-        for k in first.units.keys() {
-            put(k, same(recs, |r| r.units.get(k)));
-        }
+    // `K_labels` / `K_units` (flattened into the record): the record takes them from
+    // `record::labels_and_units` of its convention, one per call, so they are taken from
+    // it once here (comparing 10^4 copies cost a sixth of the call)
+    let (labels, units) = skewwind::record::labels_and_units(conv);
+    for (k, v) in &labels {
+        put(
+            k,
+            Column::Const(serde_json::to_value(v).map_err(|e| e.to_string())?),
+        );
+    }
+    for (k, v) in &units {
+        put(
+            k,
+            Column::Const(serde_json::to_value(v).map_err(|e| e.to_string())?),
+        );
     }
     Ok(Column::Map(cols))
 }
@@ -489,7 +500,7 @@ fn matrices_batch(
 ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
     let f = skewwind::formulation::by_id(formulation).map_err(to_py)?;
     let m = model_of(model)?;
-    let conv: skewwind::formulation::scanlan::Convention = convention.parse().map_err(to_py)?;
+    let conv: Convention = convention.parse().map_err(to_py)?;
     let n = beta_deg.len();
     if [theta_deg.len(), u.len(), rho.len(), b.len(), h.len()]
         .iter()
@@ -524,7 +535,7 @@ fn matrices_batch(
         let column = if recs.iter().all(Option::is_none) {
             Ok(None)
         } else {
-            stack_records(&recs).map(Some)
+            stack_records(&recs, conv).map(Some)
         };
         (errors, column)
     });
@@ -537,6 +548,12 @@ fn matrices_batch(
         Some(c) => column_to_py(py, c)?,
         None => py.None(),
     };
+    drop(column);
+    // free the records on the pool, not one by one on this thread
+    py.detach(|| {
+        use rayon::prelude::*;
+        results.into_par_iter().for_each(drop);
+    });
     Ok((errors.into_pyobject(py)?.into_any().unbind(), cols))
 }
 
