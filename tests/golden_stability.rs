@@ -76,20 +76,28 @@ fn critical_formulations_match_the_golden_speeds() {
     // Jacobians), so the figure and the tables of the page are the checked numbers.
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/derivations/figures/stability");
     let csv = std::fs::read_to_string(format!("{dir}/critical_formulations.csv")).unwrap();
-    let golden =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/golden/stability_critical.snap"))
-            .unwrap();
+    let golden = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/golden/stability_critical.snap"
+    ))
+    .unwrap();
     let mut rows = std::collections::HashMap::new();
     for line in csv.lines().skip(1) {
         let c: Vec<&str> = line.split(',').collect();
-        rows.insert((c[0].to_string(), c[2].to_string()), c[5].parse::<f64>().ok());
+        rows.insert(
+            (c[0].to_string(), c[2].to_string()),
+            c[5].parse::<f64>().ok(),
+        );
     }
     let mut checked = 0;
     for g in golden.lines().filter(|l| l.contains("variant=6dof ")) {
         let d = field(g, "dir");
         let u: f64 = field(g, "u_crit").parse().unwrap();
         let grid = rows[&("costa3d".to_string(), d.to_string())].unwrap();
-        assert!((grid - u).abs() < 1e-4 * u, "dir {d}: grid {grid} vs golden {u}");
+        assert!(
+            (grid - u).abs() < 1e-4 * u,
+            "dir {d}: grid {grid} vs golden {u}"
+        );
         checked += 1;
     }
     assert_eq!(checked, 4);
