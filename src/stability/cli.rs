@@ -3,8 +3,8 @@
 //! SVG outputs.
 
 use super::derivatives;
-use super::direction::{analyse_direction, analyse_direction_fd, DirectionStability};
-use super::pk::PkStability;
+use super::direction::{analyse_direction, analyse_direction_fd, DirectionStability, FdBridge};
+use super::pk::{pk_damping_curves, PkStability};
 use super::plot;
 use super::track::{track, SearchOptions, Stability};
 use crate::coefficients;
@@ -75,6 +75,15 @@ pub struct Pair {
     pub formulation: &'static dyn DynFormulation,
     /// The self-excited variant.
     pub variant: Variant,
+    /// Whether it came from `supported` (and is dropped, not an error, where the girder's
+    /// skew is outside its self-excited formulation's domain).
+    pub expanded: bool,
+}
+
+impl std::fmt::Debug for Pair {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.label())
+    }
 }
 
 impl Pair {
@@ -120,6 +129,7 @@ pub fn pairs(formulations: &str, variants: &str) -> Result<Vec<Pair>> {
                 out.extend(supported.iter().map(|&variant| Pair {
                     formulation: f,
                     variant,
+                    expanded: true,
                 }));
                 continue;
             }
@@ -144,8 +154,53 @@ pub fn pairs(formulations: &str, variants: &str) -> Result<Vec<Pair>> {
             out.push(Pair {
                 formulation: f,
                 variant,
+                expanded: false,
             });
         }
+    }
+    Ok(out)
+}
+
+/// The yaw at which [`skew_pairs`] probes a variant's self-excited formulation (deg): the
+/// curved Bjørnafjord girder has about ±29° of yaw along it even at β_G = 0.
+pub const SKEW_PROBE_DEG: f64 = 30.0;
+
+/// The pairs whose self-excited forces are defined under a skew mean wind: a 3-DOF variant's
+/// formulation must accept β = [`SKEW_PROBE_DEG`] with `model` (`3dof-normal` does not: the
+/// normal-wind theory is defined at β = 0 and 180° only). A pair that fails is dropped when it
+/// came from `supported`, and is an error naming the formulation's domain when it was named.
+pub fn skew_pairs(pairs: Vec<Pair>, model: &dyn coefficients::DynModel) -> Result<Vec<Pair>> {
+    let wind = crate::frames::MeanWind::new(SKEW_PROBE_DEG.to_radians(), 0.0, 10.0)?;
+    let s = crate::formulation::Setting {
+        wind,
+        section: Section::default(),
+        model,
+    };
+    let mut out = Vec::with_capacity(pairs.len());
+    for p in pairs {
+        let Variant::Scanlan3(g) = p.variant else {
+            out.push(p);
+            continue;
+        };
+        match g.validate(&s) {
+            Ok(()) => out.push(p),
+            Err(_) if p.expanded => {}
+            Err(e) => {
+                return Err(Error::Invalid(format!(
+                    "{}: the self-excited forces of {} are not defined under a skew wind                      (domain of {}: {}; at β = {SKEW_PROBE_DEG}°: {e}); the curved girder has                      yaw along it at every direction",
+                    p.label(),
+                    p.variant.label(),
+                    g.info().id,
+                    g.info().domain
+                )))
+            }
+        }
+    }
+    if out.is_empty() {
+        return Err(Error::Invalid(
+            "no (formulation, variant) pair has self-excited forces defined under a skew wind"
+                .into(),
+        ));
     }
     Ok(out)
 }
@@ -360,6 +415,7 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
         .map(derivatives::load)
         .transpose()?;
     let model = coefficients::load(&a.coefficients)?;
+    let pairs = skew_pairs(pairs, model.as_ref())?;
     create_dir(&a.out)?;
     let base = BridgeBase::thesis(a.modes)?;
     let problem = base.problem(HydroDamping {
@@ -414,6 +470,8 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
             Some(FdSeries {
                 name: src.name(),
                 rows: rows.into_iter().collect::<Result<Vec<_>>>()?,
+                problem: &problem,
+                source: src.as_ref(),
             })
         }
         None => None,
@@ -440,18 +498,22 @@ pub struct FdRow {
 }
 
 /// The frequency-dependent series of a run.
-pub struct FdSeries {
+pub struct FdSeries<'a> {
     /// The derivatives' name (`theodorsen` or the file).
     pub name: String,
     /// Per direction, increasing.
     pub rows: Vec<FdRow>,
+    /// The bridge.
+    pub problem: &'a response::ResponseProblem,
+    /// The derivatives.
+    pub source: &'a dyn derivatives::DerivativeSource,
 }
 
 fn write_outputs(
     out: &Path,
     pairs: &[Pair],
     series: &[SeriesRows],
-    fd: Option<&FdSeries>,
+    fd: Option<&FdSeries<'_>>,
     opt: &SearchOptions,
     modes: usize,
     model: &str,
@@ -554,6 +616,51 @@ fn write_outputs(
                 "| derivatives (p-k) | {} | stable up to {} | | | | |\n",
                 fd.name, opt.u_max
             )),
+        }
+        if let Some((r, c)) = worst {
+            // the damping of the p-k branches against U at the critical direction: the
+            // critical branch and the five least damped others
+            let problem = fd.problem;
+            let src = fd.source;
+            let bridge = FdBridge::new(problem, src, Section::default(), r.direction)?;
+            let u_end = (1.25 * c.u).min(opt.u_max).max(c.u);
+            let n = 60;
+            let us: Vec<f64> = (1..=n).map(|i| u_end * i as f64 / n as f64).collect();
+            let mut curves = pk_damping_curves(&bridge, &us, opt.du)?;
+            let f0 = c.root0.frequency_hz();
+            curves.sort_by(|a, b| {
+                let ka = (a.0 - f0).abs() > 1e-12;
+                let kb = (b.0 - f0).abs() > 1e-12;
+                let ma = a.1.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+                let mb = b.1.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+                (ka, ma)
+                    .partial_cmp(&(kb, mb))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            curves.truncate(6);
+            let named: Vec<Curve> = curves
+                .into_iter()
+                .map(|(f, pts)| (format!("p-k branch from {f:.4} Hz"), pts))
+                .collect();
+            let mut dcsv = String::from("branch,u_mps,zeta_pct\n");
+            for (name, pts) in &named {
+                for (u, z) in pts {
+                    dcsv.push_str(&format!("\"{name}\",{u:.6},{z:.6e}\n"));
+                }
+            }
+            write(&out.join("damping_derivatives.csv"), &dcsv)?;
+            plot::damping_vs_u(
+                &out.join("damping_derivatives.svg").display().to_string(),
+                &format!(
+                    "p-k with {}: wind from {}°, U_crit = {:.2} m/s ({})",
+                    fd.name,
+                    dir_tag(r.direction),
+                    c.u,
+                    c.kind.label()
+                ),
+                &named,
+                Some(c.u),
+            )?;
         }
         if from > 1e-2 {
             summary.push_str(&format!(
