@@ -1,6 +1,7 @@
 //! The batch record function over 10⁴ points (`record::grid`, rayon on every core): the
-//! pure-Rust side of the Python package's speed figure (issue #18, whose binding is on
-//! branch `python`, not yet landed).
+//! pure-Rust side of the Python package's speed figure (issue #18; the README's "From
+//! Python" benchmark row). `python/benchmarks/bench_matrices.py` times the same points
+//! through `skewwind.matrices` and through the CLI.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use skewwind::coefficients;
