@@ -290,6 +290,12 @@ fn relation_b_pinned_ratios() {
         let ratio = l2.a_b[(2, 2)] / lc.a_b[(2, 2)];
         assert!((ratio - want).abs() < 1e-5, "{beta}: {ratio}");
     }
+    // At 85°, inside the band, with the band rule off (the thesis' 2D force).
+    let st = at(m.as_ref(), 85.0, 0.0, 30.0);
+    let l2 = skewwind::formulation::at_rest::linearise(|mm| force_gw_delta(&st, mm, false, 0.0))
+        .unwrap();
+    let ratio = l2.a_b[(2, 2)] / COSINE.linearise(&st).unwrap().a_b[(2, 2)];
+    assert!((ratio - 11.4737).abs() < 1e-4, "85: {ratio}");
 }
 
 /// Relation (b′): at β = 0 cosine and costa2d are equal at every θ.
@@ -588,6 +594,16 @@ fn a_wind_along_x_pushes_the_girder_along_x() {
     );
     assert!((want - 444.0).abs() < 1.0);
     assert!(lin.a_b[(0, 0)] > 0.0);
+    // A gust u = +5 m/s adds ½ρBC_x(35² − 30²) = +160.4 N/m along +x.
+    let rest = COSTA2D1D.force(&st, &Motion::<f64>::rest()).unwrap();
+    let gust = COSTA2D1D
+        .force(&st, &Motion::turbulence(Vector3::new(5.0, 0.0, 0.0)))
+        .unwrap();
+    assert!(
+        (gust[0] - rest[0] - 160.4).abs() < 0.05,
+        "{}",
+        gust[0] - rest[0]
+    );
     // costa2d has no axial force.
     assert!(COSTA2D.linearise(&st).unwrap().f0[0].abs() < 1e-9);
 }
@@ -872,4 +888,105 @@ fn mean_loads_as_printed_eqs_1_2_207_209() {
     w[3] /= st0.section.b();
     assert!(rel_err(w.as_slice(), e.as_slice()) > 1e-3);
     assert!(mean_force_ls_eq2(&at(m.as_ref(), 30.0, 2.0, 30.0)).is_err());
+}
+
+/// Relation (a′) at cos β > 0: without the mirror the 3D image is still costa2d while the
+/// turbulence does not flip the side (1 % turbulence, |cos β| ≥ 0.2), and differs by the
+/// mirrored parts, of the size of the force, at an instant when a lateral gust flips it.
+#[test]
+fn relation_a_without_the_mirror_holds_until_the_side_flips() {
+    let m = load("bjornafjord-constrained").unwrap();
+    let nm = Eq211NoMirror(m.as_ref());
+    for beta in [0.0, 20.0, 45.0, 65.0, 75.0, -50.0] {
+        for theta in [-4.0, 0.0, 3.0] {
+            let st = at(m.as_ref(), beta, theta, 30.0);
+            let s3 = with_model(&st, &nm);
+            let d = Vector3::new(0.6, -0.5, 0.62);
+            let small = Motion::turbulence(d * (0.3 / d.norm()));
+            let e = rel_err(
+                COSTA2D.force(&st, &small).unwrap().as_slice(),
+                COSTA3D.force(&s3, &small).unwrap().as_slice(),
+            );
+            assert!(e < 1e-12, "{beta} {theta}: {e:e}");
+        }
+    }
+    let st = at(m.as_ref(), 72.0, 0.0, 30.0);
+    let s3 = with_model(&st, &nm);
+    let gust = Motion::turbulence(Vector3::new(1.5, 15.0, 1.5));
+    let e = rel_err(
+        COSTA2D.force(&st, &gust).unwrap().as_slice(),
+        COSTA3D.force(&s3, &gust).unwrap().as_slice(),
+    );
+    assert!(e > 1.0 && e < 2.5, "{e}");
+}
+
+/// The Ls closed form of the 2D linearisation ("An equivalent closed form in Ls"), with the
+/// plane state (F, J) of the element's own (U_y, U_z) read from the printed forms (eqs 134,
+/// 142) at β = 0° or 180°, is the AD linearisation of costa2d and its printed eqs 140–156.
+#[test]
+fn ls_closed_form_is_the_2d_linearisation() {
+    for (name, m) in models() {
+        for beta in [10.0, 35.0, 60.0, 72.0, 110.0, 145.0, -30.0, -120.0, 180.0] {
+            for theta in [-6.0, 0.0, 4.0] {
+                let st = at(m.as_ref(), beta, theta, 30.0);
+                let (b, t) = (st.wind.beta(), st.wind.theta());
+                let delta = t.cos() * b.cos().abs();
+                let (f, j) = edge_state_printed(&st, b.cos().signum(), delta).unwrap();
+                let want = assemble_ls_closed_form(&st, &f, &j);
+                let lin = COSTA2D.linearise(&st).unwrap();
+                let (ab, ad, add) = printed_gw_2d(&st).unwrap();
+                let p: Vec<f64> = [ab.as_slice(), ad.as_slice(), add.as_slice()].concat();
+                let e = rel_err(&stack(&want), &stack(&lin));
+                let ep = rel_err(&stack(&want), &p);
+                assert!(
+                    e < 1e-12 && ep < 1e-12,
+                    "{name} {beta} {theta}: {e:e} {ep:e}"
+                );
+                assert!(rel_err(want.f0.as_slice(), lin.f0.as_slice()) < 1e-12);
+            }
+        }
+    }
+}
+
+/// The remainder of the printed linear forms (eqs 22 and 39 for normal, eqs 141, 154, 156
+/// for costa2d), with turbulence, Δ and Δ̇ scaled together by ε, is of second order: its
+/// log–log slope between ε = 0.08 and 0.005 is 2.
+#[test]
+fn second_order_slopes_of_eqs_39_and_152() {
+    let m = load("bjornafjord-constrained").unwrap();
+    let fm = finite_motion(30.0);
+    let rest = Motion::<f64>::rest();
+    let slope = |f: &dyn DynFormulation, st: &Setting, jm: Vector6<f64>| {
+        let f0 = f.force(st, &rest).unwrap();
+        let r = |e: f64| (f.force(st, &rest.along(&fm, e)).unwrap() - f0 - jm * e).norm();
+        (r(0.08) / r(0.005)).ln() / 16.0_f64.ln()
+    };
+    let st = at(m.as_ref(), 0.0, 4.0, 30.0);
+    let jm = skewwind::formulation::normal::a_b_eq22(&st).unwrap() * fm.a
+        + skewwind::formulation::normal::a_delta_eq39(&st).unwrap() * fm.delta
+        + skewwind::formulation::normal::a_deltadot_eq39(&st).unwrap() * fm.delta_dot;
+    let sn = slope(&NORMAL, &st, jm);
+    let st = at(m.as_ref(), 34.0, 6.0, 30.0);
+    let (ab, ad, add) = printed_gw_2d(&st).unwrap();
+    let s2 = slope(
+        &COSTA2D,
+        &st,
+        ab * fm.a + ad * fm.delta + add * fm.delta_dot,
+    );
+    assert!(
+        (sn - 2.0).abs() < 0.01 && (s2 - 2.0).abs() < 0.01,
+        "{sn} {s2}"
+    );
+}
+
+/// The normal formulation's flutter derivatives extracted in the Ls body axes are the classic
+/// wind-axes forms only at θ = 0: at θ = 17° the example model's kP1* is not −2C_D.
+#[test]
+fn normal_ls_derivatives_differ_from_the_wind_axes_forms_off_theta_0() {
+    let m = load("example").unwrap();
+    let st = at(m.as_ref(), 0.0, 17.0, 30.0);
+    let kp1 = derivatives_jacobian(&NORMAL, &st).unwrap().0[0];
+    let cd = c_gw(m.as_ref(), 0.0, st.wind.theta()).unwrap()[0];
+    assert!((kp1 + 1.867).abs() < 1e-3, "{kp1}");
+    assert!((2.0 * cd - 2.511).abs() < 1e-3, "{cd}");
 }

@@ -165,7 +165,7 @@ fn normal_at_180_mirrors_0() {
 }
 
 /// A mutation: the cosine rule read literally, $`C_k(0,\theta)\cos^2\beta`$ without the eq 213
-/// mirror, fed to the 3D force, breaks the y-mirror (relative error about 2).
+/// mirror, fed to the 3D force, breaks the y-mirror (relative error about 2) and keeps the x-mirror.
 #[derive(Debug)]
 struct CosineNoMirror(Arc<dyn DynModel>);
 
@@ -190,6 +190,11 @@ fn the_cosine_rule_without_the_mirror_fails_the_y_mirror() {
         (rel_err(&stacked(&l2), &mirrored(&l)), ())
     };
     assert!(em > 1.0, "{em}");
+    // The x-mirror (β → −β) still holds: cos²β is even.
+    let l = COSTA3D.linearise(&at(&m, 30.0, 2.0)).unwrap();
+    let l2 = COSTA3D.linearise(&at(&m, -30.0, 2.0)).unwrap();
+    let ex = rel_err(&stacked(&l2), &mirrored(&l));
+    assert!(ex < 1e-12, "{ex}");
     // and the mirror of eq 213 is what the cosine formulation applies:
     let base = load("bjornafjord-constrained").unwrap();
     let (em, ed) = symmetry_errors(&COSINE, base.as_ref(), 30.0, 2.0);
