@@ -72,6 +72,8 @@ CASES = [
     ("costa2d1d", "example", 88.0, 1.0, 30.0, {}),
     ("cosine", "bjornafjord-2d", 20.0, 0.0, 30.0, {}),
     ("zhu", "example", 40.0, 6.0, 30.0, {"rho": 1.2, "B": 30.0, "H": 4.0}),
+    # beyond Zhu's own yaw range [-90°, 90°]: the library builds his axes (zhu_axes), no error
+    ("zhu", "bjornafjord-constrained", 150.0, -2.0, 30.0, {"convention": "scanlan"}),
     ("consultancy", "example", 15.0, 0.0, 30.0, {}),
 ]
 
