@@ -44,6 +44,7 @@ fn bad_input_is_a_clear_error() {
         (&["--iu", "-0.1"], "intensit"),
         (&["--hydro-damping", "-1"], "--hydro-damping"),
         (&["--modes", "0"], "modes"),
+        (&["--threads", "0"], "--threads must be at least 1"),
         (
             &["--coefficients", "/no/such/file.json"],
             "/no/such/file.json",

@@ -45,6 +45,9 @@ fn bad_input_is_a_clear_error() {
     let mut a = args("costa3d", "6dof", "280");
     a.du = 0.0;
     assert!(err(a).contains("--du 0"));
+    let mut a = args("costa3d", "6dof", "280");
+    a.threads = Some(0);
+    assert!(err(a).contains("--threads must be at least 1"));
     // derivatives files: missing, malformed (file and row named)
     let mut a = args("costa3d", "6dof", "280");
     a.derivatives = Some("/nonexistent/derivatives.csv".into());

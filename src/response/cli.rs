@@ -373,15 +373,7 @@ fn write_max_plots(out: &Path, stem: &str, title: &str, series: &[Series]) -> Re
 
 /// Run `skewwind response`; returns the summary to print.
 pub fn run(a: ResponseArgs) -> Result<String> {
-    match a.threads {
-        Some(0) => Err(Error::Invalid("--threads must be at least 1".into())),
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .map_err(|e| Error::Invalid(format!("thread pool: {e}")))?
-            .install(|| run_inner(a)),
-        None => run_inner(a),
-    }
+    crate::cli::with_threads(a.threads, || run_inner(a))
 }
 
 fn run_inner(a: ResponseArgs) -> Result<String> {

@@ -343,15 +343,7 @@ pub fn damping_curves(
 
 /// Run `skewwind stability`; returns the summary to print.
 pub fn run(a: StabilityArgs) -> Result<String> {
-    match a.threads {
-        Some(0) => Err(Error::Invalid("--threads must be at least 1".into())),
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .map_err(|e| Error::Invalid(format!("thread pool: {e}")))?
-            .install(|| run_inner(a)),
-        None => run_inner(a),
-    }
+    crate::cli::with_threads(a.threads, || run_inner(a))
 }
 
 type SeriesRows = Vec<DirectionStability>;
