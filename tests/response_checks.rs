@@ -6,12 +6,12 @@
 #![allow(clippy::needless_range_loop)]
 
 use faer::Mat;
-use nalgebra::{DMatrix, Matrix3, Matrix6x3, Vector3, Vector6};
+use nalgebra::{DMatrix, Matrix6x3, Vector3, Vector6};
 use skewwind::coefficients::CoefficientModel;
 use skewwind::formulation::{self, Section};
 use skewwind::response::{
-    self, integrate, solve, Aero, FrequencyGrid, Girder, GirderElement, ModalBase, ModalMatrices,
-    ResponseProblem, RunConfig, Variant, Weights, WindLoad,
+    self, integrate, solve, Aero, FrequencyGrid, Girder, ModalBase, ModalMatrices, ResponseProblem,
+    RunConfig, Variant, Weights, WindLoad,
 };
 use skewwind::scalar::{c, Real};
 use skewwind::wind::{self, WindParams};
@@ -31,19 +31,7 @@ impl CoefficientModel for DragOnly {
 
 /// A straight girder along Gs X: `ne` elements of length `le`, identity frames.
 fn straight_girder(ne: usize, le: f64) -> Girder {
-    Girder {
-        nodes: (0..=ne)
-            .map(|i| Vector3::new(i as f64 * le, 0.0, 14.5))
-            .collect(),
-        node_frames: vec![Matrix3::identity(); ne + 1],
-        elements: (0..ne)
-            .map(|i| GirderElement {
-                nodes: [i, i + 1],
-                frame: Matrix3::identity(),
-                length: le,
-            })
-            .collect(),
-    }
+    Girder::straight_x(ne, le, 14.5)
 }
 
 fn eye(n: usize) -> Mat<f64> {

@@ -21,8 +21,8 @@ use skewwind::bridge::properties::BridgeProperties;
 use skewwind::coefficients;
 use skewwind::formulation::{self, Section};
 use skewwind::response::{
-    self, element_matrices, Aero, Coupling, FrequencyGrid, Girder, GirderElement, ModalBase,
-    ModalMatrices, ResponseProblem, RunConfig, Variant, Weights,
+    self, element_matrices, Aero, Coupling, FrequencyGrid, Girder, ModalBase, ModalMatrices,
+    ResponseProblem, RunConfig, Variant, Weights,
 };
 use skewwind::wind::{self, TABLE12};
 
@@ -223,20 +223,7 @@ fn modes(ph: &Physical) -> (Vec<f64>, DMatrix<f64>) {
 fn modal_problem(omega: &[f64], phi: &DMatrix<f64>) -> ResponseProblem {
     let n = omega.len();
     let ray = Rayleigh::thesis();
-    let girder = Girder {
-        nodes: [0.0, LE, 2.0 * LE]
-            .iter()
-            .map(|&x| Vector3::new(x, 0.0, 14.5))
-            .collect(),
-        node_frames: vec![Matrix3::identity(); 3],
-        elements: (0..2)
-            .map(|e| GirderElement {
-                nodes: [e, e + 1],
-                frame: Matrix3::identity(),
-                length: LE,
-            })
-            .collect(),
-    };
+    let girder = Girder::straight_x(2, LE, 14.5);
     // 18 rows: node 0 clamped
     let rows = Mat::from_fn(18, n, |r, k| if r < 6 { 0.0 } else { phi[(r - 6, k)] });
     let diag =

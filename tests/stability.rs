@@ -2,12 +2,9 @@
 //! bisection) against methods that do not use it.
 
 use faer::{c64, Mat};
-use nalgebra::{Matrix3, Vector3};
 use skewwind::coefficients;
 use skewwind::formulation::{self, Section};
-use skewwind::response::{
-    Aero, Girder, GirderElement, ModalBase, ModalMatrices, ResponseProblem, Variant,
-};
+use skewwind::response::{Aero, Girder, ModalBase, ModalMatrices, ResponseProblem, Variant};
 use skewwind::stability::section::{hurwitz_critical, quartic, quartic_roots, Section2};
 use skewwind::stability::trace::{divergence_speed, follow_root, zero_crossing};
 use skewwind::stability::{critical, Kind, QsProblem, SearchOptions, Stability};
@@ -206,19 +203,7 @@ fn straight_girder() -> ResponseProblem {
     let (ne, le) = (40usize, 50.0);
     let ng = ne + 1;
     let span = ne as f64 * le;
-    let girder = Girder {
-        nodes: (0..ng)
-            .map(|i| Vector3::new(i as f64 * le, 0.0, 14.5))
-            .collect(),
-        node_frames: vec![Matrix3::identity(); ng],
-        elements: (0..ne)
-            .map(|i| GirderElement {
-                nodes: [i, i + 1],
-                frame: Matrix3::identity(),
-                length: le,
-            })
-            .collect(),
-    };
+    let girder = Girder::straight_x(ne, le, 14.5);
     // (dof, half-waves, f Hz, mass per m)
     let modes = [
         (1usize, 1.0, 0.05, 2e4),

@@ -6,7 +6,7 @@
 
 use super::{
     element_matrices, integrate, run_direction, solve::WindLoad, Aero, Coupling, FrequencyGrid,
-    Girder, GirderElement, ModalBase, ModalMatrices, ResponseProblem, RunConfig, Variant, Weights,
+    Girder, ModalBase, ModalMatrices, ResponseProblem, RunConfig, Variant, Weights,
 };
 use crate::bridge::GeometryParams;
 use crate::check::{rel_err, Check, Measure, Measured, Run};
@@ -103,19 +103,7 @@ fn check_projection() -> Result<Measured> {
 fn check_one_mode() -> Result<Measured> {
     let (ne, le) = (40usize, 25.0);
     let ng = ne + 1;
-    let girder = Girder {
-        nodes: (0..ng)
-            .map(|i| Vector3::new(i as f64 * le, 0.0, 14.5))
-            .collect(),
-        node_frames: vec![Matrix3::identity(); ng],
-        elements: (0..ne)
-            .map(|i| GirderElement {
-                nodes: [i, i + 1],
-                frame: Matrix3::identity(),
-                length: le,
-            })
-            .collect(),
-    };
+    let girder = Girder::straight_x(ne, le, 14.5);
     let (mass, f1, zeta) = (30_000.0, 0.01, 0.005);
     let phi0 = 1.0 / (mass * ne as f64 * le).sqrt();
     let om1 = std::f64::consts::TAU * f1;

@@ -66,6 +66,27 @@ pub struct Girder {
     pub elements: Vec<GirderElement>,
 }
 
+impl Girder {
+    /// A straight girder along Gs X at height `z` (m): `ne` elements of length `le` (m),
+    /// every frame the identity (local x = X, y = Y, z = Z). The girder of the straight-span
+    /// checks and tests of the response and stability modules.
+    pub fn straight_x(ne: usize, le: f64, z: f64) -> Girder {
+        Girder {
+            nodes: (0..=ne)
+                .map(|i| Vector3::new(i as f64 * le, 0.0, z))
+                .collect(),
+            node_frames: vec![Matrix3::identity(); ne + 1],
+            elements: (0..ne)
+                .map(|i| GirderElement {
+                    nodes: [i, i + 1],
+                    frame: Matrix3::identity(),
+                    length: le,
+                })
+                .collect(),
+        }
+    }
+}
+
 /// The direction-independent modal model: the modes' girder rows and the structural modal
 /// matrices.
 #[derive(Clone, Debug)]
