@@ -13,23 +13,6 @@ use crate::frames::MeanWind;
 use crate::windtunnel::model::Constraints;
 use clap::{Parser, Subcommand, ValueEnum};
 
-/// Run `f` on a rayon pool of `threads` threads (`--threads`), or on the global pool (every
-/// core) when `None`; `Some(0)` is an error. The `response` and `stability` commands use it.
-pub(crate) fn with_threads<T: Send>(
-    threads: Option<usize>,
-    f: impl FnOnce() -> crate::Result<T> + Send,
-) -> crate::Result<T> {
-    match threads {
-        Some(0) => Err(crate::Error::Invalid("--threads must be at least 1".into())),
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .map_err(|e| crate::Error::Invalid(format!("thread pool: {e}")))?
-            .install(f),
-        None => f(),
-    }
-}
-
 /// skewwind — a theory auditor for skew-wind buffeting of long-span bridges.
 #[derive(Debug, Parser)]
 #[command(name = "skewwind", version, about)]

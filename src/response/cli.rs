@@ -371,9 +371,27 @@ fn write_max_plots(out: &Path, stem: &str, title: &str, series: &[Series]) -> Re
     )
 }
 
+/// Run `f` on a rayon pool of `threads` threads (`--threads`), or on the global pool (every
+/// core) when `None`; `Some(0)` is an error. `response` and
+/// [`crate::stability::cli`] use it.
+pub(crate) fn with_threads<T: Send>(
+    threads: Option<usize>,
+    f: impl FnOnce() -> crate::Result<T> + Send,
+) -> crate::Result<T> {
+    match threads {
+        Some(0) => Err(crate::Error::Invalid("--threads must be at least 1".into())),
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .map_err(|e| crate::Error::Invalid(format!("thread pool: {e}")))?
+            .install(f),
+        None => f(),
+    }
+}
+
 /// Run `skewwind response`; returns the summary to print.
 pub fn run(a: ResponseArgs) -> Result<String> {
-    crate::cli::with_threads(a.threads, || run_inner(a))
+    with_threads(a.threads, || run_inner(a))
 }
 
 fn run_inner(a: ResponseArgs) -> Result<String> {

@@ -343,7 +343,7 @@ pub fn damping_curves(
 
 /// Run `skewwind stability`; returns the summary to print.
 pub fn run(a: StabilityArgs) -> Result<String> {
-    crate::cli::with_threads(a.threads, || run_inner(a))
+    crate::response::cli::with_threads(a.threads, || run_inner(a))
 }
 
 type SeriesRows = Vec<DirectionStability>;
