@@ -294,17 +294,7 @@ pub fn pk_damping_curves(p: &dyn FdProblem, us: &[f64], du: f64) -> Result<Vec<P
 /// Branches are the structural roots with $`\operatorname{Im}\lambda > 0`$; the structure must
 /// not be unstable at U = 0 (zero structural damping is allowed).
 pub fn pk_critical(p: &dyn FdProblem, opt: &SearchOptions) -> Result<PkStability> {
-    for (name, v) in [
-        ("--u-max", opt.u_max),
-        ("U step", opt.du),
-        ("U tolerance", opt.u_tol),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(Error::Invalid(format!(
-                "stability search: {name} = {v} must be a positive number"
-            )));
-        }
-    }
+    opt.validate()?;
     let roots0 = state_eigen(p.structural())?;
     if let Some(r) = roots0
         .iter()
@@ -529,6 +519,14 @@ pub fn k_method_2dof(
     let ks: Vec<f64> = (0..=steps)
         .map(|i| k_hi * (k_lo / k_hi).powf(i as f64 / steps as f64))
         .collect();
+    // the one of the two roots closest to x (the bisection follows one root)
+    let nearest = |r: &[c64; 2], x: c64| {
+        if (r[0] - x).norm() < (r[1] - x).norm() {
+            r[0]
+        } else {
+            r[1]
+        }
+    };
     let mut prev = roots(ks[0])?;
     let mut best: Option<(f64, f64)> = None;
     for w in ks.windows(2) {
@@ -547,11 +545,7 @@ pub fn k_method_2dof(
                 for _ in 0..200 {
                     let mid = (hi * lo).sqrt();
                     let r = roots(mid)?;
-                    let ri = if (r[0] - x).norm() < (r[1] - x).norm() {
-                        r[0]
-                    } else {
-                        r[1]
-                    };
+                    let ri = nearest(&r, x);
                     if ri.im.signum() == sign_hi {
                         hi = mid;
                     } else {
@@ -564,11 +558,7 @@ pub fn k_method_2dof(
                 }
                 let kk = (hi * lo).sqrt();
                 let r = roots(kk)?;
-                let ri = if (r[0] - x).norm() < (r[1] - x).norm() {
-                    r[0]
-                } else {
-                    r[1]
-                };
+                let ri = nearest(&r, x);
                 let omega = ri.re.sqrt();
                 let u = b * omega / kk;
                 if best.is_none_or(|bst| u < bst.0) {

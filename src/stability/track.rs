@@ -48,7 +48,8 @@ impl Default for SearchOptions {
 }
 
 impl SearchOptions {
-    fn validate(&self) -> Result<()> {
+    /// `--u-max`, the U step and the U tolerance must be positive numbers.
+    pub(crate) fn validate(&self) -> Result<()> {
         for (name, v) in [
             ("--u-max", self.u_max),
             ("U step", self.du),
