@@ -1,7 +1,9 @@
 //! Criterion benchmarks of the buffeting response (issue 13 item 8): one direction of the
 //! Bjørnafjord bridge with 100 modes, the committed 128-bin equal-area grid and the full
 //! self-excited forces (`6dof`), with the model, its modes and the grid prepared outside
-//! the timed closure; the 4096-bin uniform reference; and the scaling in bins and modes.
+//! the timed closure; the same with the frequency-dependent pontoon hydrodynamics of the
+//! shipped BEM database (issue 22 item 5: the default since then) and its stability guard
+//! alone; the 4096-bin uniform reference; and the scaling in bins and modes.
 //!
 //! Run one group at a time on a shared machine, e.g.
 //! `cargo bench --bench response -- direction_280_128`.
@@ -10,9 +12,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use skewwind::coefficients;
 use skewwind::formulation::{self, Section};
 use skewwind::response::cli::GRID_128;
+use skewwind::response::hydro::{parse_hydro, SHIPPED};
 use skewwind::response::{
-    run_direction, Aero, BridgeBase, Coupling, FrequencyGrid, HydroDamping, RunConfig, Variant,
-    Weights,
+    assemble, guard, modal_matrices, run_direction, Aero, BridgeBase, Coupling, FrequencyGrid,
+    HydroDamping, RunConfig, Variant, Weights,
 };
 
 fn bench_response(c: &mut Criterion) {
@@ -42,6 +45,39 @@ fn bench_response(c: &mut Criterion) {
     let mut g = c.benchmark_group("response");
     g.sample_size(10);
     let c128 = cfg(grid);
+    // the default model: the shipped database, frequency-dependent (eq. 179)
+    let hm = parse_hydro("frequency-dependent", 0.0, 1.0, 1025.0, SHIPPED)
+        .unwrap_or_else(|e| panic!("hydro: {e}"));
+    let base_fd = BridgeBase::with_hydro(100, &hm).unwrap_or_else(|e| panic!("bridge: {e}"));
+    let problem_fd = base_fd
+        .problem_with(&hm)
+        .unwrap_or_else(|e| panic!("problem: {e}"));
+    g.bench_function("direction_280_128_equal_area_6dof_fd", |b| {
+        b.iter(|| {
+            std::hint::black_box(
+                run_direction(&problem_fd, &aero, &c128, 280.0).map(|r| r.sigma[100][1]),
+            )
+        })
+    });
+    {
+        let beta_g = skewwind::wind::cardinal_to_beta_g(280.0).unwrap_or_else(|e| panic!("{e}"));
+        let t = skewwind::wind::t_gs_gw(beta_g.to_radians(), 0.0);
+        let asm = assemble(&problem_fd, &aero, &skewwind::wind::TABLE12, &t)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let modal = modal_matrices(&problem_fd, &asm, Coupling::Cqc);
+        let h = problem_fd
+            .hydro
+            .as_deref()
+            .unwrap_or_else(|| panic!("no hydro"));
+        g.bench_function("guard_280_fd", |b| {
+            b.iter(|| {
+                std::hint::black_box(
+                    guard::check_frequency_dependent(&modal, &problem_fd.base.structural, 33.4, h)
+                        .map(|m| m.min_zeta),
+                )
+            })
+        });
+    }
     g.bench_function("direction_280_128_equal_area_6dof", |b| {
         b.iter(|| {
             std::hint::black_box(

@@ -52,7 +52,7 @@ fn bad_input_is_a_clear_error() {
         (&["--hydro", "/no/such/hydro.json"], "/no/such/hydro.json"),
         (
             &["--hydro", "/no/such/h.json", "--hydro-damping", "1"],
-            "--hydro constant only",
+            "/no/such/h.json",
         ),
     ];
     for (args, want) in cases {
@@ -207,11 +207,13 @@ fn a_small_run_writes_its_tables_and_plots_and_storms_give_one_row_each() {
 
 #[test]
 fn a_direction_past_flutter_is_refused_and_allowed_only_flagged() {
-    // the default model at 280° (ζ_h = 0) flutters at 30.9 m/s < 33.4 m/s
+    // the constant-hydrodynamics model at 280° (ζ_h = 0) flutters at 30.9 m/s < 33.4 m/s
     let out = tmp("guard");
     let o = out.to_str().unwrap();
     let base = [
         "response",
+        "--hydro",
+        "constant",
         "--directions",
         "280,340",
         "--modes",
@@ -261,6 +263,8 @@ fn a_direction_past_flutter_is_refused_and_allowed_only_flagged() {
     let so_dir = out.join("storms");
     let (code, so, se) = run(&[
         "response",
+        "--hydro",
+        "constant",
         "--storms",
         f.to_str().unwrap(),
         "--z",
@@ -279,6 +283,37 @@ fn a_direction_past_flutter_is_refused_and_allowed_only_flagged() {
     assert!(
         !b_row.contains("refused") && !b_row.contains(",,"),
         "{b_row}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn the_default_frequency_dependent_hydrodynamics_stabilise_280_degrees() {
+    // with the BEM database's radiation damping (the default) the same run is not refused,
+    // and run.json names the model and the database
+    let out = tmp("guard-fd");
+    let o = out.to_str().unwrap();
+    let (code, so, se) = run(&[
+        "response",
+        "--directions",
+        "280",
+        "--modes",
+        "40",
+        "--out",
+        o,
+    ]);
+    assert_eq!(code, 0, "{so}\n{se}");
+    let csv = std::fs::read_to_string(out.join("max_sigma.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let k = header.iter().position(|c| *c == "stability").unwrap();
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert_ne!(row[k], "unstable", "{csv}");
+    let rj: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(rj["hydro"]["model"], "frequency-dependent");
+    assert_eq!(
+        rj["hydro"]["database"],
+        "data/bridge/hydro/pontoon_bem.json"
     );
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -224,3 +224,60 @@ fn radiation_damping_at_the_torsional_frequency_stabilises_the_run_and_elsewhere
     assert!(c.u < TABLE12.u && c.u > 20.0, "{}", c.u);
     assert!(e.to_string().contains("critical speed"), "{e}");
 }
+
+/// The guard's p-k screening (`guard::fd_least_damped` with `screened`) refines in full only
+/// the candidates whose one-sided Rayleigh estimate is near the least; on the shipped
+/// database it must give the same least damped root as refining every candidate, at the
+/// run's speed and at U/0.85 on the ray, and it must skip some candidates (or it tests
+/// nothing). Checked on 100 modes over 36 directions with `examples/fd_phases.rs --compare`
+/// (104 of 108 cases equal to the last digit; the 4 others, at 50 m/s, leave the table
+/// in both).
+#[test]
+fn the_screened_p_k_finds_the_same_least_damped_root_as_refining_every_candidate() {
+    let hm = skewwind::response::hydro::parse_hydro(
+        "frequency-dependent",
+        0.0,
+        1.0,
+        1025.0,
+        skewwind::response::hydro::SHIPPED,
+    )
+    .unwrap();
+    let base = BridgeBase::with_hydro(MODES, &hm).unwrap();
+    let p = base.problem_with(&hm).unwrap();
+    let h = p.hydro.as_deref().expect("frequency-dependent problem");
+    let model = coefficients::load("bjornafjord-constrained").unwrap();
+    let aero = Aero {
+        formulation: formulation::by_id("costa3d").unwrap(),
+        model: model.as_ref(),
+        section: Section::default(),
+        variant: Variant::Full6,
+    };
+    let mut skipped = 0;
+    for dir in [280.0, 100.0, 340.0, 10.0] {
+        let bg = skewwind::wind::cardinal_to_beta_g(dir).unwrap();
+        let t = skewwind::wind::t_gs_gw(bg.to_radians(), 0.0);
+        let asm = response::assemble(&p, &aero, &TABLE12, &t).unwrap();
+        let run = response::modal_matrices(&p, &asm, Coupling::Cqc);
+        let qs = response::guard::ray(&run, &p.base.structural, TABLE12.u).unwrap();
+        for u in [TABLE12.u, TABLE12.u / 0.85] {
+            let m = qs.at(u);
+            let ((z1, l1, k1), (cands, refined)) =
+                response::guard::fd_least_damped_counted(&m, h, true).unwrap();
+            let ((z0, l0, k0), (cands0, refined0)) =
+                response::guard::fd_least_damped_counted(&m, h, false).unwrap();
+            assert_eq!(cands, cands0);
+            assert_eq!(refined0, cands0, "the reference refines every candidate");
+            assert!(refined <= cands);
+            skipped += cands - refined;
+            assert_eq!(k1, k0, "{dir}° at {u} m/s: least damped mode");
+            assert!(
+                (z1 - z0).abs() <= 1e-12 && (l1 - l0).norm() <= 1e-9 * l0.norm(),
+                "{dir}° at {u} m/s: screened {z1:e} {l1}, every candidate {z0:e} {l0}"
+            );
+        }
+    }
+    assert!(
+        skipped > 20,
+        "the screening skipped only {skipped} candidates"
+    );
+}

@@ -146,9 +146,12 @@ fn frequency_dependent_hydrodynamics_are_refused_with_the_reason() {
         e.contains("not implemented") && e.contains("pontoon_bem.json"),
         "{e}"
     );
+    // with a database, --hydro-damping is a modal damping added on top of its radiation
+    // damping (a sensitivity), as in `response`, no longer an error
     let mut a = args("costa3d", "6dof", "280");
     a.hydro = "fixed-periods".into();
     a.hydro_damping = 1.0;
-    let e = err(a);
-    assert!(e.contains("--hydro constant only"), "{e}");
+    a.out = std::env::temp_dir().join("skewwind-stability-cli-test-fp-damping");
+    let s = run(a).unwrap();
+    assert!(s.contains("Critical mean wind speed"), "{s}");
 }

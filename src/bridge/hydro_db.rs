@@ -14,13 +14,23 @@
 //!   ($`\omega \to 0`$) and `PER = 0` the zero period ($`\omega \to \infty`$), WAMIT's convention
 //!   (as Capytaine's exporter writes it); there only $`\bar A`$ is given.
 //!
+//! **Which nodes.** A JSON file may key the body to the structure it was made for: an
+//! optional `nodes` list of `{"node": id, "axes": [[…], […], […]]}`, one per body node, with
+//! the node id of the structure (the bridge model's 0-based node numbering: girder nodes
+//! first, then the pontoons) and the body's axes (rows: its x, y and z in global axes; the
+//! axes A and B are given in). A keyed file is checked against the structure it is applied
+//! to ([`HydroDatabase::check_nodes`]): the same number of bodies, the same node ids, the same
+//! axes. Without `nodes` the one body's matrices apply at every pontoon, in each pontoon's
+//! own axes (the shipped database; pontoon–pontoon interaction neglected). A `.1` file
+//! holds no keys.
+//!
 //! Between tabulated frequencies every entry is interpolated linearly in $`\omega`$ (as the
 //! thesis author's code does), and below the first one towards the zero-frequency limit
 //! $`A(0)`$, $`B(0) = 0`$ when the file gives $`A(0)`$; outside that a frequency is an error naming
 //! the file, never an extrapolation.
 
 use super::error::BridgeError;
-use nalgebra::{Matrix6, SymmetricEigen};
+use nalgebra::{Matrix3, Matrix6, SymmetricEigen};
 
 /// The DOF names, in order.
 pub const DOFS: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
@@ -58,7 +68,22 @@ pub struct HydroDatabase {
     pub added_mass_infinite: Option<Matrix6<f64>>,
     /// The file's provenance (free form).
     pub provenance: serde_json::Value,
+    /// The structure nodes the body is keyed to (`nodes`), if the file keys it.
+    pub nodes: Option<Vec<BodyNode>>,
 }
+
+/// One node a keyed database applies at: its id and the body's axes there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyNode {
+    /// The node id (the bridge model's 0-based numbering).
+    pub node: usize,
+    /// Rows: the body's x, y, z in global axes (orthonormal, right-handed).
+    pub axes: Matrix3<f64>,
+}
+
+/// Tolerance of the orthonormality of a keyed node's axes and of their agreement with the
+/// structure's (max abs entry difference).
+pub const AXES_TOL: f64 = 1e-6;
 
 fn err(source: &str, line: Option<usize>, msg: impl Into<String>) -> BridgeError {
     BridgeError::Csv {
@@ -108,7 +133,125 @@ fn wamit_k(i: usize, j: usize) -> i32 {
     3 + i32::from(i >= 3) + i32::from(j >= 3)
 }
 
+/// The `nodes` list of a keyed JSON file: objects `{"node": id, "axes": 3×3}`, ids unique,
+/// axes orthonormal and right-handed (within [`AXES_TOL`]).
+fn parse_nodes(v: &serde_json::Value, source: &str) -> Result<Vec<BodyNode>, BridgeError> {
+    let list = v.as_array().ok_or_else(|| {
+        err(
+            source,
+            None,
+            "field `nodes`: expected an array of {\"node\", \"axes\"}",
+        )
+    })?;
+    if list.is_empty() {
+        return Err(err(source, None, "field `nodes` is empty"));
+    }
+    let mut out: Vec<BodyNode> = Vec::with_capacity(list.len());
+    for (i, e) in list.iter().enumerate() {
+        let f = format!("nodes[{i}]");
+        let node = e
+            .get("node")
+            .and_then(|x| x.as_u64())
+            .and_then(|x| usize::try_from(x).ok())
+            .ok_or_else(|| {
+                err(
+                    source,
+                    None,
+                    format!("field `{f}.node`: expected a node id (a whole number >= 0)"),
+                )
+            })?;
+        if let Some(j) = out.iter().position(|b| b.node == node) {
+            return Err(err(
+                source,
+                None,
+                format!("field `{f}.node`: node {node} is listed twice (also nodes[{j}])"),
+            ));
+        }
+        let bad = || {
+            err(
+                source,
+                None,
+                format!("field `{f}.axes`: expected a 3×3 array of numbers (rows: the body's x, y, z in global axes)"),
+            )
+        };
+        let rows = e.get("axes").and_then(|x| x.as_array()).ok_or_else(bad)?;
+        if rows.len() != 3 {
+            return Err(bad());
+        }
+        let mut axes = Matrix3::zeros();
+        for (r, row) in rows.iter().enumerate() {
+            let row = row.as_array().filter(|x| x.len() == 3).ok_or_else(bad)?;
+            for (c, x) in row.iter().enumerate() {
+                axes[(r, c)] = x.as_f64().filter(|x| x.is_finite()).ok_or_else(bad)?;
+            }
+        }
+        let dev = (axes * axes.transpose() - Matrix3::identity()).amax();
+        if dev > AXES_TOL || axes.determinant() < 0.0 {
+            return Err(err(
+                source,
+                None,
+                format!(
+                    "field `{f}.axes`: not a rotation (|R Rᵀ − I| = {dev:.2e}, det = {:.6})",
+                    axes.determinant()
+                ),
+            ));
+        }
+        out.push(BodyNode { node, axes });
+    }
+    Ok(out)
+}
+
 impl HydroDatabase {
+    /// A keyed database against the structure it is applied to: `pontoons` lists each body
+    /// node of the structure, (node id, axes). Unkeyed, it applies at every one. Keyed, the
+    /// counts, the node ids and the axes (within [`AXES_TOL`]) must agree; an error names the
+    /// file and the node.
+    pub fn check_nodes(&self, pontoons: &[(usize, Matrix3<f64>)]) -> Result<(), BridgeError> {
+        let Some(keys) = &self.nodes else {
+            return Ok(());
+        };
+        let s = &self.source;
+        if keys.len() != pontoons.len() {
+            return Err(err(
+                s,
+                None,
+                format!(
+                    "field `nodes` keys {} bodies; the structure has {} pontoons (nodes {}…{})",
+                    keys.len(),
+                    pontoons.len(),
+                    pontoons.first().map_or(0, |p| p.0),
+                    pontoons.last().map_or(0, |p| p.0)
+                ),
+            ));
+        }
+        for (i, k) in keys.iter().enumerate() {
+            let Some((_, axes)) = pontoons.iter().find(|(n, _)| *n == k.node) else {
+                return Err(err(
+                    s,
+                    None,
+                    format!(
+                        "field `nodes[{i}].node`: node {} is not a pontoon node of the structure (its pontoons are nodes {}…{})",
+                        k.node,
+                        pontoons.first().map_or(0, |p| p.0),
+                        pontoons.last().map_or(0, |p| p.0)
+                    ),
+                ));
+            };
+            let d = (k.axes - axes).amax();
+            if d > AXES_TOL {
+                return Err(err(
+                    s,
+                    None,
+                    format!(
+                        "field `nodes[{i}].axes`: the axes at node {} differ from the structure's pontoon axes there by {d:.3e} (max entry)",
+                        k.node
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// The project's JSON format (`format: "skewwind-hydro"`, version 1).
     pub fn from_json_str(text: &str, source: &str) -> Result<Self, BridgeError> {
         let v: serde_json::Value = serde_json::from_str(text).map_err(|e| BridgeError::Json {
@@ -167,6 +310,7 @@ impl HydroDatabase {
         let opt = |k: &str| -> Result<Option<Matrix6<f64>>, BridgeError> {
             v.get(k).map(|m| matrix_from_json(m, source, k)).transpose()
         };
+        let nodes = v.get("nodes").map(|n| parse_nodes(n, source)).transpose()?;
         let db = Self {
             source: source.to_string(),
             added_mass: list("added_mass")?,
@@ -175,6 +319,7 @@ impl HydroDatabase {
             added_mass_infinite: opt("added_mass_infinite_frequency")?,
             provenance: v.get("provenance").cloned().unwrap_or_default(),
             omega,
+            nodes,
         };
         db.validate()?;
         Ok(db)
@@ -359,6 +504,7 @@ impl HydroDatabase {
             added_mass_zero: limit(zero, "period −1 (zero frequency)")?,
             added_mass_infinite: limit(inf, "period 0 (infinite frequency)")?,
             provenance: serde_json::json!({"format": "WAMIT .1", "ulen_m": ulen, "rho_kg_m3": rho}),
+            nodes: None,
         };
         db.validate()?;
         Ok(db)

@@ -82,8 +82,9 @@ pub struct ResponseArgs {
     /// Modal coupling.
     #[arg(long, value_enum, default_value_t = Coupling::Cqc)]
     pub coupling: Coupling,
-    /// Pontoon potential damping ζ_h (%), weighted by each mode's pontoon mass share
-    /// (with --hydro constant only).
+    /// Pontoon potential damping ζ_h (%), weighted by each mode's pontoon mass share: the
+    /// constant model's, or with a database added on top of its radiation damping (a
+    /// sensitivity).
     #[arg(long, default_value_t = 0.0)]
     pub hydro_damping: f64,
     /// Pontoon hydrodynamics: `constant` (the calibrated constant added mass, with
@@ -91,7 +92,7 @@ pub struct ResponseArgs {
     /// at the author's fixed periods, or added at every frequency: eq. 179), or a database
     /// FILE (the project's JSON, or a WAMIT `.1` file), frequency-dependent
     /// (`derivations/response.md` § 18).
-    #[arg(long, default_value = "constant")]
+    #[arg(long, default_value = "frequency-dependent")]
     pub hydro: String,
     /// Length scale ULEN (m) of a WAMIT `.1` file given to --hydro (the file does not hold it).
     #[arg(long, default_value_t = 1.0)]
@@ -518,19 +519,22 @@ fn run_inner(a: ResponseArgs) -> Result<String> {
             })
             .collect::<Result<_>>()?,
     };
+    // --hydro-damping: the constant model's ζ_h, or with a database a modal damping added on
+    // top of its radiation damping (a sensitivity; `derivations/response.md` § 18)
+    let extra = HydroDamping {
+        zeta: a.hydro_damping / 100.0,
+    };
     let hm = super::hydro::parse_hydro(
         &a.hydro,
-        a.hydro_damping / 100.0,
+        if a.hydro == "constant" {
+            extra.zeta
+        } else {
+            0.0
+        },
         a.hydro_ulen,
         a.hydro_rho,
         super::hydro::SHIPPED,
     )?;
-    if a.compare.is_some() && !matches!(hm, super::hydro::HydroModel::Constant(_)) {
-        return Err(Error::Invalid(format!(
-            "--compare runs the thesis' figure sets over the constant pontoon damping levels; it takes --hydro constant, not {}",
-            a.hydro
-        )));
-    }
     create_dir(&out)?;
     let base = BridgeBase::with_hydro(a.modes, &hm)?;
     let grid = make_grid(&a, &base)?;
@@ -560,9 +564,9 @@ fn run_inner(a: ResponseArgs) -> Result<String> {
         "data_domain_note": "max_sigma.csv, column elements_outside_data_domain: per direction, the elements where the formulation reads the coefficient model outside its data domain (issue 16); empty when the model carries no domain",
     });
     if let Some(set) = a.compare {
-        return run_compare(set, &base, &cfg, &directions, &out);
+        return run_compare(set, &base, &hm, &cfg, &directions, &out);
     }
-    let problem = base.problem_with(&hm)?;
+    let problem = base.problem_with_damping(&hm, extra)?;
     let aero = Aero {
         formulation: f,
         model: model.as_ref(),
@@ -1000,6 +1004,7 @@ fn pct(x: f64) -> String {
 fn run_compare(
     set: Set,
     base: &BridgeBase,
+    hm: &super::hydro::HydroModel,
     cfg: &RunConfig,
     directions: &[f64],
     out: &Path,
@@ -1017,7 +1022,7 @@ fn run_compare(
     let mut series: Vec<(String, Vec<compare::CaseRow>)> = Vec::new();
     let mut hydro_of = Vec::new();
     for c in &cases {
-        let rows = match compare::run_case(base, c, cfg, directions, &tick) {
+        let rows = match compare::run_case(base, hm, c, cfg, directions, &tick) {
             Ok(r) => r,
             Err(e) => {
                 missing.push(format!("{}: {e}", c.label));

@@ -396,13 +396,15 @@ pub struct CaseRow {
 /// Run one case over the directions (parallel over directions; `tick` after each).
 pub fn run_case(
     base: &super::BridgeBase,
+    hm: &super::hydro::HydroModel,
     case: &Case,
     cfg: &RunConfig,
     directions: &[f64],
     tick: &(dyn Fn() + Sync),
 ) -> Result<Vec<CaseRow>> {
     use rayon::prelude::*;
-    let problem: ResponseProblem = base.problem(HydroDamping { zeta: case.hydro })?;
+    let problem: ResponseProblem =
+        base.problem_with_damping(hm, HydroDamping { zeta: case.hydro })?;
     let aero = Aero {
         formulation: case.formulation,
         model: case.model.as_ref(),

@@ -149,7 +149,7 @@ fn least_damped(roots: &[Root]) -> Option<(f64, &Root)> {
 
 /// The quasi-steady ray through the run: structural `base`, and the aeroelastic part
 /// `run − base` at speed `u` scaled as $`U^2`$ (stiffness) and $`U`$ (damping).
-fn ray(run: &ModalMatrices, base: &ModalMatrices, u: f64) -> Result<QsProblem> {
+pub fn ray(run: &ModalMatrices, base: &ModalMatrices, u: f64) -> Result<QsProblem> {
     let n = run.n();
     QsProblem::new(
         base.m.clone(),
@@ -306,27 +306,144 @@ pub const PK_TOL: f64 = 1e-10;
 /// Bisection steps of the frequency-dependent critical speed.
 pub const FD_BISECTIONS: usize = 16;
 
+/// The screening estimate of one root of the frequency-dependent system: the scalar
+/// (one-sided Rayleigh) p-k problem $`x^HT(\lambda)x = 0`$ with the start system's eigenvector
+/// `x` held fixed,
+/// ```math
+/// \lambda^2\bigl(m_0 + \textstyle\sum_{i\le j}\Delta A_{ij}(\omega)g_{ij}\bigr)
+///   + \lambda\bigl(c_0 + \textstyle\sum_{i\le j}B_{ij}(\omega)g_{ij}\bigr) + k_0 = 0,
+/// \qquad \omega = |\operatorname{Im}\lambda|,
+/// ```
+/// with $`m_0 = x^H\tilde Mx`$, $`c_0 = x^H\tilde Cx`$, $`k_0 = x^H\tilde Kx`$ and the forms
+/// $`g_{ij} = x^HG_{ij}x`$ ([`ModalHydro::forms`]). Exact at the start system (where
+/// $`T(\lambda_0)x = 0`$), first-order in the increments otherwise; O(n²) per root, against
+/// O(n³) per step of the full refinement. `None` where the scalar iteration leaves the table
+/// or does not settle (the root is then refined in full).
+fn screen_root(run: &ModalMatrices, hydro: &ModalHydro, lambda0: c64, x: &[c64]) -> Option<c64> {
+    let n = run.n();
+    let quad = |a: &Mat<f64>| -> c64 {
+        (0..n)
+            .map(|i| {
+                let ax: c64 = (0..n).map(|j| x[j] * a[(i, j)]).sum();
+                x[i].conj() * ax
+            })
+            .sum()
+    };
+    let (m0, c0, k0) = (quad(&run.m), quad(&run.c), quad(&run.k));
+    let g = hydro.forms(x);
+    let mut lambda = lambda0;
+    for _ in 0..PK_MAX_ITER {
+        if damping_ratio(lambda) > PK_OVERDAMPED {
+            return Some(lambda);
+        }
+        let (a, b) = hydro.db.at(lambda.im.abs()).ok()?;
+        let m = m0 + ModalHydro::contract(&(a - hydro.a_basis), &g);
+        let c = c0 + ModalHydro::contract(&b, &g);
+        let disc = (c * c - m * k0 * 4.0).sqrt();
+        let r1 = (-c + disc) / (m * 2.0);
+        let r2 = (-c - disc) / (m * 2.0);
+        let next = if (r1 - lambda).norm() <= (r2 - lambda).norm() {
+            r1
+        } else {
+            r2
+        };
+        if !(next.re.is_finite() && next.im.is_finite()) {
+            return None;
+        }
+        let step = (next - lambda).norm();
+        lambda = next;
+        if step < PK_TOL * lambda.norm() {
+            return Some(lambda);
+        }
+    }
+    None
+}
+
+/// Roots whose screening estimate ([`screen_root`]) is below
+/// $`2\zeta_{est,min} + `$ this (absolute damping ratio) are refined in full by p-k, as is
+/// every root estimated below [`SCREEN_FLOOR`]. The relative part covers strong damping
+/// increments, where the first-order estimate errs most (a synthetic frequency-independent
+/// B with ζ ≈ 10 %: `tests/response_hydro.rs`).
+pub const SCREEN_MARGIN: f64 = 0.01;
+
+/// Every root whose screening estimate is below this damping ratio is refined in full, so
+/// the guard's thresholds (ζ ≤ 0, ζ < [`MIN_TOTAL_DAMPING`]) are decided on refined roots.
+pub const SCREEN_FLOOR: f64 = 0.02;
+
 /// The least damped root of the frequency-dependent system `run` (the matrices of the modal
-/// basis, without the increments): every root of the start system with ζ < [`ZETA_REFINE`]
-/// refined by p-k; (ζ, λ, dominant mode 1-based).
-fn fd_least_damped(run: &ModalMatrices, hydro: &ModalHydro) -> Result<(f64, c64, usize)> {
+/// basis, without the increments): (ζ, λ, dominant mode 1-based).
+///
+/// Every root of the start system with ζ < [`ZETA_REFINE`] is a candidate. With
+/// `screened`, each candidate is first estimated by [`screen_root`], and only those below
+/// twice the least estimate plus [`SCREEN_MARGIN`], or below [`SCREEN_FLOOR`], are refined
+/// in full by p-k; otherwise every candidate is refined in full (the reference the screening is tested
+/// against: `tests/response_guard.rs`).
+pub fn fd_least_damped(
+    run: &ModalMatrices,
+    hydro: &ModalHydro,
+    screened: bool,
+) -> Result<(f64, c64, usize)> {
+    fd_least_damped_counted(run, hydro, screened).map(|(r, _)| r)
+}
+
+/// The least damped root: (ζ, λ, dominant mode 1-based).
+pub type LeastRoot = (f64, c64, usize);
+
+/// [`fd_least_damped`] with (candidates, refined in full): the p-k candidates (start roots
+/// with ζ < [`ZETA_REFINE`]) and how many of them the screening left to the full refinement.
+pub fn fd_least_damped_counted(
+    run: &ModalMatrices,
+    hydro: &ModalHydro,
+    screened: bool,
+) -> Result<(LeastRoot, (usize, usize))> {
     let roots = state_eigen(run)?;
     let mut best: Option<(f64, c64, usize)> = None;
+    let mut keep = |z: f64, lam: c64, r: &Root| {
+        if best.is_none_or(|b| z < b.0) {
+            best = Some((z, lam, r.dominant().0 + 1));
+        }
+    };
+    // (start root, screening estimate or None = refine)
+    let mut cands: Vec<(&Root, Option<c64>)> = Vec::new();
     for r in &roots {
         if r.lambda.im < 0.0 {
             continue; // one member of each conjugate pair
         }
-        let lam = if r.lambda.im > 0.0 && r.zeta() < ZETA_REFINE {
-            refine_root(run, hydro, r.lambda, &r.phi)?
+        if r.lambda.im > 0.0 && r.zeta() < ZETA_REFINE {
+            let est = if screened {
+                screen_root(run, hydro, r.lambda, &r.phi)
+            } else {
+                None
+            };
+            cands.push((r, est));
         } else {
-            r.lambda
-        };
-        let z = damping_ratio(lam);
-        if best.is_none_or(|b| z < b.0) {
-            best = Some((z, lam, r.dominant().0 + 1));
+            keep(r.zeta(), r.lambda, r);
         }
     }
-    best.ok_or_else(|| Error::Invalid("stability guard: a system without modes".into()))
+    let least_est = cands
+        .iter()
+        .filter_map(|(_, e)| e.map(damping_ratio))
+        .fold(f64::INFINITY, f64::min);
+    let n_cands = cands.len();
+    let mut n_refined = 0;
+    for (r, est) in cands {
+        let refine = match est {
+            None => true,
+            Some(e) => {
+                let z = damping_ratio(e);
+                z < SCREEN_FLOOR || z < 2.0 * least_est + SCREEN_MARGIN
+            }
+        };
+        if refine {
+            n_refined += 1;
+            let lam = refine_root(run, hydro, r.lambda, &r.phi)?;
+            keep(damping_ratio(lam), lam, r);
+        } else if let Some(e) = est {
+            keep(damping_ratio(e), e, r);
+        }
+    }
+    best.map(|b| (b, (n_cands, n_refined)))
+        .ok_or_else(|| Error::Invalid("stability guard: a system without modes".into()))
 }
 
 /// [`check`] for a system with frequency-dependent pontoon hydrodynamics `hydro` (eq. 179):
@@ -359,7 +476,7 @@ pub fn check_frequency_dependent(
         )));
     }
     let qs = ray(run, base, u)?;
-    let (min_zeta, lam, mode) = fd_least_damped(run, hydro)?;
+    let (min_zeta, lam, mode) = fd_least_damped(run, hydro, true)?;
     let mut margin = StabilityMargin {
         status: GuardStatus::Stable,
         u,
@@ -374,7 +491,7 @@ pub fn check_frequency_dependent(
     if min_zeta <= 0.0 {
         margin.status = GuardStatus::Unstable;
     } else {
-        if fd_least_damped(&qs.at(top), hydro)?.0 <= 0.0 {
+        if fd_least_damped(&qs.at(top), hydro, true)?.0 <= 0.0 {
             margin.unstable_on_ray_at = Some(top);
         }
         if margin.unstable_on_ray_at.is_some() || min_zeta < MIN_TOTAL_DAMPING {
@@ -389,7 +506,7 @@ pub fn check_frequency_dependent(
         };
         let mut lo = 0.5 * hi;
         let mut tries = 0;
-        while fd_least_damped(&qs.at(lo), hydro)?.0 <= 0.0 {
+        while fd_least_damped(&qs.at(lo), hydro, true)?.0 <= 0.0 {
             hi = lo;
             lo *= 0.5;
             tries += 1;
@@ -399,13 +516,13 @@ pub fn check_frequency_dependent(
         }
         for _ in 0..FD_BISECTIONS {
             let mid = 0.5 * (lo + hi);
-            if fd_least_damped(&qs.at(mid), hydro)?.0 <= 0.0 {
+            if fd_least_damped(&qs.at(mid), hydro, true)?.0 <= 0.0 {
                 hi = mid;
             } else {
                 lo = mid;
             }
         }
-        let (_, l, m) = fd_least_damped(&qs.at(hi), hydro)?;
+        let (_, l, m) = fd_least_damped(&qs.at(hi), hydro, true)?;
         margin.searched_to = Some(top);
         margin.critical = Some(CriticalSpeed {
             u: hi,

@@ -25,7 +25,7 @@
 
 use crate::bridge::hydro_db::HydroDatabase;
 use crate::error::{Error, Result};
-use faer::Mat;
+use faer::{c64, Mat};
 use nalgebra::{Matrix3, Matrix6};
 use std::sync::Arc;
 
@@ -36,6 +36,8 @@ pub struct ModalHydro {
     pub db: Arc<HydroDatabase>,
     /// $`G_{ij}`$ for $`i \le j`$ (21, in row order), $`G_{ij} + G_{ji}`$ off the diagonal.
     g: Vec<Mat<f64>>,
+    /// $`\Psi_p = T_p\Phi_p`$ (6 × n) per pontoon, for the quadratic forms of [`Self::forms`].
+    psi: Vec<Mat<f64>>,
     /// The added mass already in the modal basis (pontoon axes).
     pub a_basis: Matrix6<f64>,
 }
@@ -64,6 +66,7 @@ impl ModalHydro {
         }
         let n = pontoon_rows[0].ncols();
         let mut g: Vec<Mat<f64>> = pairs().map(|_| Mat::zeros(n, n)).collect();
+        let mut psis = Vec::with_capacity(frames.len());
         for (rows, r) in pontoon_rows.iter().zip(frames) {
             if rows.nrows() != 6 || rows.ncols() != n {
                 return Err(Error::Invalid(format!(
@@ -90,8 +93,38 @@ impl ModalHydro {
                     }
                 }
             }
+            psis.push(psi);
         }
-        Ok(Self { db, g, a_basis })
+        Ok(Self {
+            db,
+            g,
+            psi: psis,
+            a_basis,
+        })
+    }
+
+    /// The 21 quadratic forms $`g_{ij} = x^HG_{ij}x`$ (in the order of the pairs $`i \le j`$)
+    /// of a modal vector `x` (n), from $`v_p = \Psi_px`$: $`g_{ii} = \sum_p|v_{p,i}|^2`$,
+    /// $`g_{ij} = 2\sum_p\operatorname{Re}(\bar v_{p,i}v_{p,j})`$; real, as every $`G_{ij}`$ is
+    /// symmetric. So $`x^H\Delta\tilde M(\omega)x = \sum_{i\le j}(A(\omega) - A_{fixed})_{ij}g_{ij}`$
+    /// costs 21 products once the forms are known (the p-k screening of the stability guard).
+    pub fn forms(&self, x: &[c64]) -> [f64; 21] {
+        let mut out = [0.0; 21];
+        for psi in &self.psi {
+            let v: [c64; 6] = std::array::from_fn(|i| {
+                x.iter().enumerate().map(|(k, xk)| *xk * psi[(i, k)]).sum()
+            });
+            for (idx, (i, j)) in pairs().enumerate() {
+                let p = v[i].conj() * v[j];
+                out[idx] += if i == j { p.re } else { 2.0 * p.re };
+            }
+        }
+        out
+    }
+
+    /// $`\sum_{i\le j}X_{ij}g_{ij}`$ for the forms `g` of [`Self::forms`].
+    pub fn contract(x: &Matrix6<f64>, g: &[f64; 21]) -> f64 {
+        pairs().zip(g).map(|((i, j), gij)| x[(i, j)] * gij).sum()
     }
 
     /// Number of modes.
@@ -158,6 +191,11 @@ impl ModalHydro {
                 .g
                 .iter()
                 .map(|m| Mat::from_fn(n, n, |i, j| m[(i, j)]))
+                .collect(),
+            psi: self
+                .psi
+                .iter()
+                .map(|p| Mat::from_fn(6, n, |i, k| p[(i, k)]))
                 .collect(),
             a_basis: self.a_basis,
         }

@@ -210,13 +210,36 @@ impl ResponseProblem {
         rayleigh: &Rayleigh,
         hm: &hydro::HydroModel,
     ) -> Result<Self> {
+        Self::from_bridge_with_damping(model, modes, rayleigh, hm, None)
+    }
+
+    /// [`Self::from_bridge_with`] with the modal pontoon damping ζ_h of [`HydroDamping`] set
+    /// to `extra` where given: for [`hydro::HydroModel::Constant`] it replaces the model's own
+    /// ζ_h; with a database it is added on top of the database's radiation damping (the
+    /// damping levels of the thesis' Fig. 42 sets, run as a sensitivity over the BEM model:
+    /// `derivations/response.md` § 18).
+    pub fn from_bridge_with_damping(
+        model: &BridgeModel,
+        modes: &Modes,
+        rayleigh: &Rayleigh,
+        hm: &hydro::HydroModel,
+        extra: Option<HydroDamping>,
+    ) -> Result<Self> {
         let db = match hm {
-            hydro::HydroModel::Constant(h) => return Self::from_bridge(model, modes, rayleigh, *h),
+            hydro::HydroModel::Constant(h) => {
+                return Self::from_bridge(model, modes, rayleigh, extra.unwrap_or(*h))
+            }
             hydro::HydroModel::FixedPeriods(d) | hydro::HydroModel::FrequencyDependent(d) => d,
         };
-        let mut p = Self::from_bridge(model, modes, rayleigh, HydroDamping { zeta: 0.0 })?;
+        let mut p = Self::from_bridge(
+            model,
+            modes,
+            rayleigh,
+            extra.unwrap_or(HydroDamping { zeta: 0.0 }),
+        )?;
         let (a_fixed, b_fixed) = db.fixed_periods().map_err(Error::from)?;
         let g = &model.geometry;
+        db.check_nodes(&pontoon_keys(model)).map_err(Error::from)?;
         let n = modes.len();
         let rows: Vec<Mat<f64>> = (0..g.n_pontoons())
             .map(|q| {
@@ -308,6 +331,7 @@ impl BridgeBase {
             return Err(Error::Invalid("--modes must be at least 1".into()));
         }
         let mut model = BridgeModel::thesis()?;
+        db.check_nodes(&pontoon_keys(&model)).map_err(Error::from)?;
         let (a_fixed, _) = db.fixed_periods().map_err(Error::from)?;
         model
             .replace_pontoon_added_mass(&a_fixed, &format!("{} at the fixed periods", db.source))?;
@@ -323,6 +347,32 @@ impl BridgeBase {
     pub fn problem_with(&self, hm: &hydro::HydroModel) -> Result<ResponseProblem> {
         ResponseProblem::from_bridge_with(&self.model, &self.modes, &self.rayleigh, hm)
     }
+
+    /// [`Self::problem_with`] with the modal pontoon damping `extra`
+    /// ([`ResponseProblem::from_bridge_with_damping`]).
+    pub fn problem_with_damping(
+        &self,
+        hm: &hydro::HydroModel,
+        extra: HydroDamping,
+    ) -> Result<ResponseProblem> {
+        ResponseProblem::from_bridge_with_damping(
+            &self.model,
+            &self.modes,
+            &self.rayleigh,
+            hm,
+            Some(extra),
+        )
+    }
+}
+
+/// The pontoon nodes of `model` with their axes: (node id, frame), the keys a hydrodynamic
+/// database keyed by node is checked against
+/// ([`crate::bridge::hydro_db::HydroDatabase::check_nodes`]).
+pub fn pontoon_keys(model: &BridgeModel) -> Vec<(usize, Matrix3<f64>)> {
+    let g = &model.geometry;
+    (0..g.n_pontoons())
+        .map(|q| (g.pontoon_node_index(q), g.pontoon_frames[q]))
+        .collect()
 }
 
 /// $`\operatorname{blk}(R_n)\Phi_n`$ for every node: the mode rows in the nodal frames.

@@ -57,8 +57,9 @@ pub struct StabilityArgs {
     /// Number of modes.
     #[arg(long, default_value_t = DEFAULT_MODES)]
     pub modes: usize,
-    /// Pontoon potential damping ζ_h (%), weighted by each mode's pontoon mass share
-    /// (with --hydro constant only).
+    /// Pontoon potential damping ζ_h (%), weighted by each mode's pontoon mass share: the
+    /// constant model's, or with a database added on top of its radiation damping (a
+    /// sensitivity).
     #[arg(long, default_value_t = 0.0)]
     pub hydro_damping: f64,
     /// Pontoon hydrodynamics: `constant` (with --hydro-damping) or `fixed-periods` (the
@@ -415,9 +416,18 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
         .transpose()?;
     let model = coefficients::load(&a.coefficients)?;
     let pairs = skew_pairs(pairs, model.as_ref())?;
+    // --hydro-damping: the constant model's ζ_h, or with a database a modal damping added on
+    // top of its radiation damping (a sensitivity; `derivations/response.md` § 18)
+    let extra = response::HydroDamping {
+        zeta: a.hydro_damping / 100.0,
+    };
     let hm = response::hydro::parse_hydro(
         &a.hydro,
-        a.hydro_damping / 100.0,
+        if a.hydro == "constant" {
+            extra.zeta
+        } else {
+            0.0
+        },
         1.0,
         1025.0,
         response::hydro::SHIPPED,
@@ -430,7 +440,7 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
     }
     create_dir(&a.out)?;
     let base = BridgeBase::with_hydro(a.modes, &hm)?;
-    let problem = base.problem_with(&hm)?;
+    let problem = base.problem_with_damping(&hm, extra)?;
     let jobs: Vec<(usize, f64)> = (0..pairs.len())
         .flat_map(|p| directions.iter().map(move |&d| (p, d)))
         .collect();
