@@ -97,6 +97,63 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         println!("worst |dzeta| {worst:e}");
     }
+    // `--critical D1,D2,…`: the least damping ratio along the quasi-steady ray at each
+    // direction (5 m/s steps to 90 m/s, then a bisection of the first sign change), with the
+    // frequency-dependent hydrodynamics (the stability page's figure)
+    if let Some(pos) = std::env::args().position(|a| a == "--critical") {
+        let list = std::env::args()
+            .nth(pos + 1)
+            .ok_or("--critical needs directions")?;
+        for d in list.split(',') {
+            let d: f64 = d.parse()?;
+            let bg = skewwind::wind::cardinal_to_beta_g(d)?;
+            let tt = skewwind::wind::t_gs_gw(bg.to_radians(), 0.0);
+            let a2 = assemble(&problem, &aero, &skewwind::wind::TABLE12, &tt)?;
+            let m2 = modal_matrices(&problem, &a2, Coupling::Cqc);
+            let qs = guard::ray(&m2, &problem.base.structural, 33.4)?;
+            let z = |u: f64| guard::fd_least_damped(&qs.at(u), h, true);
+            let mut prev = 30.0;
+            let mut found = None;
+            let mut u = 35.0;
+            while u <= 90.0 {
+                match z(u) {
+                    Ok((zz, l, k)) => {
+                        println!(
+                            "dir {d} U {u}: zeta {zz:.4e} mode {k} f {:.4} Hz",
+                            l.im.abs() / std::f64::consts::TAU
+                        );
+                        if zz <= 0.0 {
+                            found = Some((prev, u));
+                            break;
+                        }
+                    }
+                    Err(e) => {
+                        println!("dir {d} U {u}: {e}");
+                        break;
+                    }
+                }
+                prev = u;
+                u += 5.0;
+            }
+            if let Some((mut lo, mut hi)) = found {
+                for _ in 0..20 {
+                    let mid = 0.5 * (lo + hi);
+                    if z(mid)?.0 <= 0.0 {
+                        hi = mid
+                    } else {
+                        lo = mid
+                    }
+                }
+                let (_, l, k) = z(hi)?;
+                println!(
+                    "dir {d}: U_cr = {hi:.2} m/s, mode {k}, {:.4} Hz",
+                    l.im.abs() / std::f64::consts::TAU
+                );
+            } else {
+                println!("dir {d}: no crossing found up to {prev} m/s");
+            }
+        }
+    }
     let load = |f: f64, out: &mut faer::Mat<f64>| asm.load.fill(f, out);
     let t0 = Instant::now();
     for _ in 0..reps {

@@ -173,6 +173,15 @@ pub enum BridgeError {
         /// What was wrong.
         reason: String,
     },
+    /// A hydrodynamic database (the project's JSON or a WAMIT `.1` file) is malformed, does
+    /// not cover a frequency, or does not match the structure it is applied to.
+    #[error("hydrodynamic database `{path}`: {reason}")]
+    HydroDatabase {
+        /// File path (or the shipped database's name).
+        path: String,
+        /// What was wrong (with the line or field where there is one).
+        reason: String,
+    },
     /// The reference data do not match the model (sizes, mode counts).
     #[error("reference data mismatch: {0}")]
     Reference(String),

@@ -281,3 +281,76 @@ fn the_screened_p_k_finds_the_same_least_damped_root_as_refining_every_candidate
         "the screening skipped only {skipped} candidates"
     );
 }
+
+/// `stability --hydro frequency-dependent` (the p-k scan of `guard::fd_critical`): with a
+/// frequency-independent database holding the calibrated added mass and no damping it must
+/// find the constant model's critical speed (the mode tracker of `stability::direction`) at
+/// 280°, flutter of the same mode; with the database's damping in the torsional band it must
+/// find the run stable past that speed.
+#[test]
+fn the_frequency_dependent_stability_search_finds_the_constant_models_critical_speed() {
+    use skewwind::modal::{SearchOptions, Stability};
+    use skewwind::stability::direction::analyse_direction;
+    let model = coefficients::load("bjornafjord-constrained").unwrap();
+    let aero = Aero {
+        formulation: formulation::by_id("costa3d").unwrap(),
+        model: model.as_ref(),
+        section: Section::default(),
+        variant: Variant::Full6,
+    };
+    let opt = SearchOptions {
+        u_max: 60.0,
+        du: 1.0,
+        u_tol: 1e-4,
+    };
+    let constant = HydroModel::Constant(HydroDamping { zeta: 0.0 });
+    let base_c = BridgeBase::with_hydro(MODES, &constant).unwrap();
+    let p_c = base_c.problem_with(&constant).unwrap();
+    let r_c = analyse_direction(&p_c, &aero, 280.0, &opt).unwrap();
+    assert!(r_c.hydro_pk.is_none());
+    let Stability::Unstable(c_c) = &r_c.stability else {
+        panic!("the constant model is stable at 280°: {:?}", r_c.stability)
+    };
+    assert!((25.0..40.0).contains(&c_c.u), "{}", c_c.u);
+    let fd0 = HydroModel::FrequencyDependent(database(calibrated(), &|_| Matrix6::zeros()));
+    let base0 = BridgeBase::with_hydro(MODES, &fd0).unwrap();
+    let p0 = base0.problem_with(&fd0).unwrap();
+    let r0 = analyse_direction(&p0, &aero, 280.0, &opt).unwrap();
+    let s0 = r0.hydro_pk.as_ref().expect("the p-k search ran");
+    assert!(s0.stopped.is_none(), "{:?}", s0.stopped);
+    let Stability::Unstable(c0) = &r0.stability else {
+        panic!("the p-k search found 280° stable: {:?}", r0.stability)
+    };
+    assert!(
+        (c0.u - c_c.u).abs() < 1e-3,
+        "p-k {} m/s, tracker {} m/s",
+        c0.u,
+        c_c.u
+    );
+    assert_eq!(c0.root.dominant().0, c_c.root.dominant().0);
+    assert!((c0.frequency_hz() - c_c.frequency_hz()).abs() < 1e-3 * c_c.frequency_hz());
+    // the least damping curve crosses zero at the critical speed
+    let last = s0.curve.last().unwrap();
+    assert!(
+        last.1 <= 0.0 && last.0 >= c0.u && last.0 - c0.u <= 1.0,
+        "{last:?}"
+    );
+    // pontoon pitch and heave damping at the torsional mode's band moves it past c_c.u
+    let hi_band = |f: f64| {
+        let bump = (-((f - 0.19) / 0.04).powi(2)).exp();
+        Matrix6::from_diagonal(&nalgebra::Vector6::new(
+            0.0,
+            0.0,
+            2e6 * bump,
+            0.0,
+            2e9 * bump,
+            0.0,
+        ))
+    };
+    let fd_hi = HydroModel::FrequencyDependent(database(calibrated(), &hi_band));
+    let base_hi = BridgeBase::with_hydro(MODES, &fd_hi).unwrap();
+    let p_hi = base_hi.problem_with(&fd_hi).unwrap();
+    let r_hi = analyse_direction(&p_hi, &aero, 280.0, &opt).unwrap();
+    let u_hi = r_hi.stability.critical_u().unwrap_or(f64::INFINITY);
+    assert!(u_hi > c_c.u + 2.0, "{u_hi} against {}", c_c.u);
+}

@@ -138,14 +138,25 @@ fn supported_keeps_only_variants_defined_under_skew() {
 }
 
 #[test]
-fn frequency_dependent_hydrodynamics_are_refused_with_the_reason() {
+fn frequency_dependent_hydrodynamics_are_searched_by_p_k() {
+    // 4 modes (horizontal, 0.01–0.07 Hz): the p-k scan runs to U_max inside the database's
+    // table and says which search it made
     let mut a = args("costa3d", "6dof", "280");
     a.hydro = "frequency-dependent".into();
-    let e = err(a);
+    a.du = 10.0;
+    a.u_max = 60.0;
+    a.no_refine = true;
+    a.out = std::env::temp_dir().join("skewwind-stability-cli-test-fd");
+    let s = run(a).unwrap();
     assert!(
-        e.contains("not implemented") && e.contains("pontoon_bem.json"),
-        "{e}"
+        s.contains("frequency-dependent pontoon hydrodynamics, p-k"),
+        "{s}"
     );
+    let csv = std::fs::read_to_string(
+        std::env::temp_dir().join("skewwind-stability-cli-test-fd/critical.csv"),
+    )
+    .unwrap();
+    assert_eq!(csv.lines().count(), 2, "{csv}");
     // with a database, --hydro-damping is a modal damping added on top of its radiation
     // damping (a sensitivity), as in `response`, no longer an error
     let mut a = args("costa3d", "6dof", "280");

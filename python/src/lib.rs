@@ -45,7 +45,8 @@ fn error_kind(e: &Error) -> &'static str {
             | BridgeError::Argument(_)
             | BridgeError::TooManyModes { .. }
             | BridgeError::Json { .. }
-            | BridgeError::Csv { .. } => "BridgeInputError",
+            | BridgeError::Csv { .. }
+            | BridgeError::HydroDatabase { .. } => "BridgeInputError",
             BridgeError::Io { .. } => "IoError",
             _ => "BridgeError",
         },

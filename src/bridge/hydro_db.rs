@@ -86,7 +86,7 @@ pub struct BodyNode {
 pub const AXES_TOL: f64 = 1e-6;
 
 fn err(source: &str, line: Option<usize>, msg: impl Into<String>) -> BridgeError {
-    BridgeError::Csv {
+    BridgeError::HydroDatabase {
         path: source.to_string(),
         reason: match line {
             Some(l) => format!("line {l}: {}", msg.into()),

@@ -396,16 +396,28 @@ pub fn fd_least_damped_counted(
     hydro: &ModalHydro,
     screened: bool,
 ) -> Result<(LeastRoot, (usize, usize))> {
+    fd_least(run, hydro, screened).map(|(r, _, c)| (r, c))
+}
+
+/// [`fd_least_damped_counted`] with the start system's eigenvector of the least damped root
+/// (its modal participation; the refinement's own vector differs from it to first order in
+/// the increments).
+fn fd_least(
+    run: &ModalMatrices,
+    hydro: &ModalHydro,
+    screened: bool,
+) -> Result<(LeastRoot, Vec<c64>, (usize, usize))> {
     let roots = state_eigen(run)?;
+    // (ζ, λ, index of the start root)
     let mut best: Option<(f64, c64, usize)> = None;
-    let mut keep = |z: f64, lam: c64, r: &Root| {
+    let mut keep = |z: f64, lam: c64, i: usize| {
         if best.is_none_or(|b| z < b.0) {
-            best = Some((z, lam, r.dominant().0 + 1));
+            best = Some((z, lam, i));
         }
     };
     // (start root, screening estimate or None = refine)
-    let mut cands: Vec<(&Root, Option<c64>)> = Vec::new();
-    for r in &roots {
+    let mut cands: Vec<(usize, Option<c64>)> = Vec::new();
+    for (i, r) in roots.iter().enumerate() {
         if r.lambda.im < 0.0 {
             continue; // one member of each conjugate pair
         }
@@ -415,9 +427,9 @@ pub fn fd_least_damped_counted(
             } else {
                 None
             };
-            cands.push((r, est));
+            cands.push((i, est));
         } else {
-            keep(r.zeta(), r.lambda, r);
+            keep(r.zeta(), r.lambda, i);
         }
     }
     let least_est = cands
@@ -426,7 +438,7 @@ pub fn fd_least_damped_counted(
         .fold(f64::INFINITY, f64::min);
     let n_cands = cands.len();
     let mut n_refined = 0;
-    for (r, est) in cands {
+    for (i, est) in cands {
         let refine = match est {
             None => true,
             Some(e) => {
@@ -436,14 +448,120 @@ pub fn fd_least_damped_counted(
         };
         if refine {
             n_refined += 1;
-            let lam = refine_root(run, hydro, r.lambda, &r.phi)?;
-            keep(damping_ratio(lam), lam, r);
+            let lam = refine_root(run, hydro, roots[i].lambda, &roots[i].phi)?;
+            keep(damping_ratio(lam), lam, i);
         } else if let Some(e) = est {
-            keep(damping_ratio(e), e, r);
+            keep(damping_ratio(e), e, i);
         }
     }
-    best.map(|b| (b, (n_cands, n_refined)))
-        .ok_or_else(|| Error::Invalid("stability guard: a system without modes".into()))
+    best.map(|(z, lam, i)| {
+        let r = &roots[i];
+        (
+            (z, lam, r.dominant().0 + 1),
+            r.phi.clone(),
+            (n_cands, n_refined),
+        )
+    })
+    .ok_or_else(|| Error::Invalid("stability guard: a system without modes".into()))
+}
+
+/// The first instability of a quasi-steady ray with frequency-dependent pontoon
+/// hydrodynamics (`stability --hydro frequency-dependent`), and what limited the search.
+#[derive(Clone, Debug)]
+pub struct FdSearch {
+    /// Unstable at the critical speed, or stable up to the speed the search reached.
+    pub stability: Stability,
+    /// (U, least damping ratio in %) at every scanned speed.
+    pub curve: Vec<(f64, f64)>,
+    /// Why the search stopped below `u_max`, if it did (a root's frequency left the
+    /// database's table: never extrapolated).
+    pub stopped: Option<String>,
+}
+
+/// The critical speed on the ray `qs` with the frequency-dependent hydrodynamics `hydro`:
+/// the least damping ratio of [`fd_least_damped`] (screened p-k) at U = du, 2du, … up to
+/// `u_max`, and at the first U where it is ≤ 0 a bisection to `u_tol` (at most 40 steps).
+/// Flutter or divergence by the crossing root's frequency. The critical root's modal
+/// participation is its start-system eigenvector's; `branch` and `root0` are the start
+/// system's root at U = 0 of the same dominant mode. A frequency outside the database's
+/// table ends the search there, as stable up to the last speed evaluated, with the reason
+/// in [`FdSearch::stopped`].
+pub fn fd_critical(qs: &QsProblem, hydro: &ModalHydro, opt: &SearchOptions) -> Result<FdSearch> {
+    opt.validate()?;
+    let mut curve = Vec::new();
+    let mut prev = 0.0;
+    let mut k = 1usize;
+    let mut hit: Option<(f64, f64)> = None;
+    let mut stopped = None;
+    loop {
+        let u = (k as f64 * opt.du).min(opt.u_max);
+        match fd_least(&qs.at(u), hydro, true) {
+            Ok(((z, _, _), _, _)) => {
+                curve.push((u, 100.0 * z));
+                if z <= 0.0 {
+                    hit = Some((prev, u));
+                    break;
+                }
+            }
+            Err(e) => {
+                stopped = Some(format!("at {u:.2} m/s: {e}"));
+                break;
+            }
+        }
+        prev = u;
+        if u >= opt.u_max {
+            break;
+        }
+        k += 1;
+    }
+    let Some((mut lo, mut hi)) = hit else {
+        return Ok(FdSearch {
+            stability: Stability::Stable { u_max: prev },
+            curve,
+            stopped,
+        });
+    };
+    for _ in 0..40 {
+        if hi - lo <= opt.u_tol {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        if fd_least(&qs.at(mid), hydro, true)?.0 .0 <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let ((_, lambda, mode), phi, _) = fd_least(&qs.at(hi), hydro, true)?;
+    let roots0 = state_eigen(&qs.at(0.0))?;
+    let (branch, root0) = roots0
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.lambda.im >= 0.0)
+        .min_by_key(|(_, r)| {
+            // the same dominant mode first, then the nearest frequency
+            (
+                usize::from(r.dominant().0 + 1 != mode),
+                (1e9 * (r.lambda.im - lambda.im).abs()) as u64,
+            )
+        })
+        .map(|(b, r)| (b, r.clone()))
+        .ok_or_else(|| Error::Invalid("stability: a system without modes".into()))?;
+    Ok(FdSearch {
+        stability: Stability::Unstable(crate::modal::track::Critical {
+            u: hi,
+            kind: if lambda.im.abs() > 1e-9 {
+                Kind::Flutter
+            } else {
+                Kind::Divergence
+            },
+            root: Root { lambda, phi },
+            branch,
+            root0,
+        }),
+        curve,
+        stopped,
+    })
 }
 
 /// [`check`] for a system with frequency-dependent pontoon hydrodynamics `hydro` (eq. 179):

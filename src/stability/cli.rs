@@ -62,10 +62,10 @@ pub struct StabilityArgs {
     /// sensitivity).
     #[arg(long, default_value_t = 0.0)]
     pub hydro_damping: f64,
-    /// Pontoon hydrodynamics: `constant` (with --hydro-damping) or `fixed-periods` (the
-    /// shipped BEM database at the author's fixed periods), as `response --hydro`. The
-    /// frequency-dependent model is checked per direction by the response's guard
-    /// (`derivations/response.md` § 18), not searched here yet.
+    /// Pontoon hydrodynamics, as `response --hydro`: `constant` (with --hydro-damping),
+    /// `fixed-periods` (the shipped BEM database at the author's fixed periods: the mode
+    /// tracker), `frequency-dependent` or a database FILE (A(ω), B(ω) at each root's
+    /// frequency: a p-k scan at --du steps, `derivations/stability.md` § 7).
     #[arg(long, default_value = "constant")]
     pub hydro: String,
     /// Worker threads (default: all cores); results do not depend on it.
@@ -432,12 +432,6 @@ fn run_inner(a: StabilityArgs) -> Result<String> {
         1025.0,
         response::hydro::SHIPPED,
     )?;
-    if let response::hydro::HydroModel::FrequencyDependent(db) = &hm {
-        return Err(Error::Invalid(format!(
-            "stability --hydro {}: the critical-speed search with frequency-dependent hydrodynamics ({}) is not implemented; use --hydro fixed-periods, or `response --hydro {}`, whose stability guard checks each direction with them",
-            a.hydro, db.source, a.hydro
-        )));
-    }
     create_dir(&a.out)?;
     let base = BridgeBase::with_hydro(a.modes, &hm)?;
     let problem = base.problem_with_damping(&hm, extra)?;
@@ -539,12 +533,19 @@ fn write_outputs(
     model: &str,
 ) -> Result<String> {
     let mut csv = String::from(CSV_HEADER);
+    let hydro_pk = series.iter().flatten().any(|r| r.hydro_pk.is_some());
     let mut summary = format!(
-        "# Critical mean wind speed (quasi-steady), {model}, {modes} modes, U ≤ {} m/s\n\n\
+        "# Critical mean wind speed (quasi-steady{}), {model}, {modes} modes, U ≤ {} m/s\n\n\
          | formulation | variant | lowest U_crit [m/s] | direction [deg] | kind | f [Hz] | dominant mode |\n\
          |---|---|---|---|---|---|---|\n",
+        if hydro_pk {
+            "; frequency-dependent pontoon hydrodynamics, p-k"
+        } else {
+            ""
+        },
         opt.u_max
     );
+    let mut notes: Vec<String> = Vec::new();
     for (pair, rows) in pairs.iter().zip(series) {
         for r in rows {
             csv.push_str(&csv_line(pair, r));
@@ -570,7 +571,13 @@ fn write_outputs(
                     c.root.dominant().0 + 1
                 ));
                 let u_end = (1.25 * c.u).min(opt.u_max).max(c.u);
-                let curves = damping_curves(r, u_end, 150, 5)?;
+                let curves = match &r.hydro_pk {
+                    None => damping_curves(r, u_end, 150, 5)?,
+                    Some(s) => vec![(
+                        "least damped root (p-k, frequency-dependent hydrodynamics)".to_string(),
+                        s.curve.clone(),
+                    )],
+                };
                 let mut dcsv = String::from("branch,u_mps,zeta_pct\n");
                 for (name, pts) in &curves {
                     for (u, z) in pts {
@@ -595,8 +602,31 @@ fn write_outputs(
                 "| {} | {} | stable up to {} | | | | |\n",
                 pair.formulation.info().id,
                 pair.variant.label(),
-                opt.u_max
+                rows.iter()
+                    .map(|r| match r.stability {
+                        Stability::Stable { u_max } => u_max,
+                        Stability::Unstable(_) => opt.u_max,
+                    })
+                    .fold(opt.u_max, f64::min)
             )),
+        }
+        let stopped: Vec<String> = rows
+            .iter()
+            .filter_map(|r| {
+                r.hydro_pk
+                    .as_ref()
+                    .and_then(|s| s.stopped.as_ref())
+                    .map(|why| format!("{}° {why}", r.direction))
+            })
+            .collect();
+        if !stopped.is_empty() {
+            notes.push(format!(
+                "{}: the p-k search stopped below U_max in {} of {} directions, where a root left the hydrodynamic database's frequencies (never extrapolated); `critical.csv` gives the speed reached (stable_up_to_mps). First: {}",
+                pair.label(),
+                stopped.len(),
+                rows.len(),
+                stopped[0]
+            ));
         }
     }
     if let Some(fd) = fd {
@@ -698,7 +728,7 @@ fn write_outputs(
     let mut panels: Vec<response::plot::Panel> = variants
         .iter()
         .map(|v| response::plot::Panel {
-            title: format!("critical U [m/s], {v} (stable drawn at U_max)"),
+            title: format!("critical U [m/s], {v} (stable drawn at the speed searched to)"),
             x_label: String::new(),
             y_label: String::new(),
             series: pairs
@@ -709,7 +739,15 @@ fn write_outputs(
                     (
                         p.formulation.info().id.to_string(),
                         rows.iter()
-                            .map(|r| (r.direction, r.stability.critical_u().unwrap_or(opt.u_max)))
+                            .map(|r| {
+                                (
+                                    r.direction,
+                                    match r.stability {
+                                        Stability::Unstable(ref c) => c.u,
+                                        Stability::Stable { u_max } => u_max,
+                                    },
+                                )
+                            })
                             .collect(),
                     )
                 })
@@ -742,5 +780,8 @@ fn write_outputs(
         panels.len().clamp(1, 3),
     )?;
     write(&out.join("summary.md"), &summary)?;
+    for n in &notes {
+        summary.push_str(&format!("\n{n}\n"));
+    }
     Ok(summary)
 }

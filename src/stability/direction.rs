@@ -25,6 +25,9 @@ pub struct DirectionStability {
     pub stability: Stability,
     /// The quasi-steady problem of the direction (for the damping trace).
     pub qs: QsProblem,
+    /// With frequency-dependent pontoon hydrodynamics: the p-k search (its least damping
+    /// curve and why it stopped, if it did), which replaces the trace of `qs`.
+    pub hydro_pk: Option<crate::response::guard::FdSearch>,
 }
 
 /// The quasi-steady problem of the horizontal mean wind from the cardinal direction
@@ -42,7 +45,9 @@ pub fn direction_problem(
     ))
 }
 
-/// The first instability for the horizontal mean wind from `direction` (deg).
+/// The first instability for the horizontal mean wind from `direction` (deg): the mode
+/// tracking of [`critical`], or with frequency-dependent pontoon hydrodynamics in the problem
+/// the p-k scan of [`crate::response::guard::fd_critical`].
 pub fn analyse_direction(
     problem: &ResponseProblem,
     aero: &Aero,
@@ -50,12 +55,19 @@ pub fn analyse_direction(
     opt: &SearchOptions,
 ) -> Result<DirectionStability> {
     let (beta_g, qs) = direction_problem(problem, aero, direction)?;
-    let stability = critical(&qs, opt)?;
+    let (stability, hydro_pk) = match problem.hydro.as_deref() {
+        None => (critical(&qs, opt)?, None),
+        Some(h) => {
+            let s = crate::response::guard::fd_critical(&qs, h, opt)?;
+            (s.stability.clone(), Some(s))
+        }
+    };
     Ok(DirectionStability {
         direction,
         beta_g,
         stability,
         qs,
+        hydro_pk,
     })
 }
 
