@@ -261,10 +261,12 @@ fn the_screened_p_k_finds_the_same_least_damped_root_as_refining_every_candidate
         let qs = response::guard::ray(&run, &p.base.structural, TABLE12.u).unwrap();
         for u in [TABLE12.u, TABLE12.u / 0.85] {
             let m = qs.at(u);
-            let ((z1, l1, k1), (cands, refined)) =
-                response::guard::fd_least_damped_counted(&m, h, true).unwrap();
-            let ((z0, l0, k0), (cands0, refined0)) =
+            let ((z1, l1, k1), c1) = response::guard::fd_least_damped_counted(&m, h, true).unwrap();
+            let ((z0, l0, k0), c0) =
                 response::guard::fd_least_damped_counted(&m, h, false).unwrap();
+            let (cands, refined, cands0, refined0) =
+                (c1.candidates, c1.refined, c0.candidates, c0.refined);
+            assert_eq!(c1.outside_table, 0, "{dir}° at {u} m/s");
             assert_eq!(cands, cands0);
             assert_eq!(refined0, cands0, "the reference refines every candidate");
             assert!(refined <= cands);
@@ -317,7 +319,7 @@ fn the_frequency_dependent_stability_search_finds_the_constant_models_critical_s
     let p0 = base0.problem_with(&fd0).unwrap();
     let r0 = analyse_direction(&p0, &aero, 280.0, &opt).unwrap();
     let s0 = r0.hydro_pk.as_ref().expect("the p-k search ran");
-    assert!(s0.stopped.is_none(), "{:?}", s0.stopped);
+    assert_eq!(s0.beyond_table, 0, "the synthetic table covers 0.001–1 Hz");
     let Stability::Unstable(c0) = &r0.stability else {
         panic!("the p-k search found 280° stable: {:?}", r0.stability)
     };
@@ -353,4 +355,44 @@ fn the_frequency_dependent_stability_search_finds_the_constant_models_critical_s
     let r_hi = analyse_direction(&p_hi, &aero, 280.0, &opt).unwrap();
     let u_hi = r_hi.stability.critical_u().unwrap_or(f64::INFINITY);
     assert!(u_hi > c_c.u + 2.0, "{u_hi} against {}", c_c.u);
+}
+
+/// A root whose p-k refinement leaves the database's frequencies is judged on the start
+/// system (never on extrapolated matrices) and counted: a table ending at 0.21 Hz (it must
+/// hold the fixed periods, 5 s at most) under 60 modes reaching above it.
+#[test]
+fn a_root_leaving_the_table_is_judged_on_the_start_system_and_counted() {
+    let f: Vec<f64> = (0..=30)
+        .map(|k| 10f64.powf(-3.0 + 0.21f64.log10().mul_add(1.0, 3.0) * k as f64 / 30.0))
+        .collect();
+    let a = calibrated();
+    let text = format!(
+        r#"{{"format": "skewwind-hydro", "version": 1, "dofs": ["x","y","z","rx","ry","rz"],
+  "omega_rad_s": [{}], "added_mass": [{}], "damping": [{}]}}"#,
+        f.iter()
+            .map(|x| format!("{:e}", std::f64::consts::TAU * x))
+            .collect::<Vec<_>>()
+            .join(","),
+        f.iter().map(|_| mat_json(&a)).collect::<Vec<_>>().join(","),
+        f.iter()
+            .map(|_| mat_json(&Matrix6::zeros()))
+            .collect::<Vec<_>>()
+            .join(",")
+    );
+    let db = Arc::new(HydroDatabase::from_json_str(&text, "short.json").unwrap());
+    let hm = HydroModel::FrequencyDependent(db);
+    let base = BridgeBase::with_hydro(60, &hm).unwrap();
+    let top = base.modes.omega2.last().unwrap().sqrt() / std::f64::consts::TAU;
+    assert!(top > 0.21, "mode 60 at {top} Hz");
+    let p = base.problem_with(&hm).unwrap();
+    let h = p.hydro.as_deref().unwrap();
+    let ((z, _, _), c) =
+        response::guard::fd_least_damped_counted(&p.base.structural, h, false).unwrap();
+    assert!(c.outside_table > 0, "{c:?}");
+    assert!(c.outside_table <= c.refined);
+    // no damping and the basis' own added mass: every root is the structural one, so the
+    // least damping equals the start system's
+    let start = skewwind::modal::eigen::state_eigen(&p.base.structural).unwrap();
+    let z0 = start.iter().map(|r| r.zeta()).fold(f64::INFINITY, f64::min);
+    assert!((z - z0).abs() < 1e-9, "{z} against {z0}");
 }

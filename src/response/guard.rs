@@ -243,8 +243,14 @@ pub const ZETA_REFINE: f64 = 0.05;
 /// step (p-k): Newton's method on the nonlinear eigenproblem by inverse iteration (Ruhe),
 /// $`u = T(\lambda)^{-1}T'(\lambda)x`$, $`\lambda \leftarrow \lambda - x^Hx/x^Hu`$,
 /// $`x \leftarrow u/\|u\|`$, from a root of the start system.
-fn refine_root(run: &ModalMatrices, hydro: &ModalHydro, lambda0: c64, x0: &[c64]) -> Result<c64> {
+fn refine_root(
+    run: &ModalMatrices,
+    hydro: &ModalHydro,
+    lambda0: c64,
+    x0: &[c64],
+) -> Result<Option<c64>> {
     let n = run.n();
+    let (w_lo, w_hi) = hydro.db.range();
     let mut lambda = lambda0;
     let mut x: Vec<c64> = x0.to_vec();
     let mut dm = Mat::<f64>::zeros(n, n);
@@ -253,9 +259,14 @@ fn refine_root(run: &ModalMatrices, hydro: &ModalHydro, lambda0: c64, x0: &[c64]
         if damping_ratio(lambda) > PK_OVERDAMPED {
             // heavily damped (towards a real pair): stable by a wide margin, and its
             // frequency may leave the table; as the stability module's p-k drops such branches
-            return Ok(lambda);
+            return Ok(Some(lambda));
         }
         let w = lambda.im.abs();
+        if !(w >= w_lo && w <= w_hi) {
+            // the root's frequency leaves the database: not extrapolated (the caller judges
+            // the root on the start system)
+            return Ok(None);
+        }
         dm.fill(0.0);
         dc.fill(0.0);
         hydro.add_at(w, &mut dm, &mut dc)?;
@@ -290,7 +301,7 @@ fn refine_root(run: &ModalMatrices, hydro: &ModalHydro, lambda0: c64, x0: &[c64]
             "stability guard: the p-k iteration of a root did not converge to a finite root".into(),
         ));
     }
-    Ok(lambda)
+    Ok(Some(lambda))
 }
 
 /// A root whose damping ratio exceeds this during the p-k refinement is accepted as stable
@@ -389,14 +400,28 @@ pub fn fd_least_damped(
 /// The least damped root: (ζ, λ, dominant mode 1-based).
 pub type LeastRoot = (f64, c64, usize);
 
-/// [`fd_least_damped`] with (candidates, refined in full): the p-k candidates (start roots
-/// with ζ < [`ZETA_REFINE`]) and how many of them the screening left to the full refinement.
+/// [`fd_least_damped`] with what it did ([`Counts`]).
 pub fn fd_least_damped_counted(
     run: &ModalMatrices,
     hydro: &ModalHydro,
     screened: bool,
-) -> Result<(LeastRoot, (usize, usize))> {
+) -> Result<(LeastRoot, Counts)> {
     fd_least(run, hydro, screened).map(|(r, _, c)| (r, c))
+}
+
+/// What [`fd_least_damped_counted`] did: the p-k candidates (start roots with
+/// ζ < [`ZETA_REFINE`]), how many the screening left to the full refinement, and how many
+/// of those left the database's frequency range during the refinement. Such a root is
+/// judged on the start system (the fixed-period added mass, no radiation damping: B ≥ 0
+/// would damp it further), never on extrapolated matrices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Counts {
+    /// Candidates.
+    pub candidates: usize,
+    /// Refined in full.
+    pub refined: usize,
+    /// Refinements that left the table (judged on the start system).
+    pub outside_table: usize,
 }
 
 /// [`fd_least_damped_counted`] with the start system's eigenvector of the least damped root
@@ -406,7 +431,7 @@ fn fd_least(
     run: &ModalMatrices,
     hydro: &ModalHydro,
     screened: bool,
-) -> Result<(LeastRoot, Vec<c64>, (usize, usize))> {
+) -> Result<(LeastRoot, Vec<c64>, Counts)> {
     let roots = state_eigen(run)?;
     // (ζ, λ, index of the start root)
     let mut best: Option<(f64, c64, usize)> = None;
@@ -438,6 +463,7 @@ fn fd_least(
         .fold(f64::INFINITY, f64::min);
     let n_cands = cands.len();
     let mut n_refined = 0;
+    let mut n_outside = 0;
     for (i, est) in cands {
         let refine = match est {
             None => true,
@@ -448,8 +474,13 @@ fn fd_least(
         };
         if refine {
             n_refined += 1;
-            let lam = refine_root(run, hydro, roots[i].lambda, &roots[i].phi)?;
-            keep(damping_ratio(lam), lam, i);
+            match refine_root(run, hydro, roots[i].lambda, &roots[i].phi)? {
+                Some(lam) => keep(damping_ratio(lam), lam, i),
+                None => {
+                    n_outside += 1;
+                    keep(roots[i].zeta(), roots[i].lambda, i);
+                }
+            }
         } else if let Some(e) = est {
             keep(damping_ratio(e), e, i);
         }
@@ -459,7 +490,11 @@ fn fd_least(
         (
             (z, lam, r.dominant().0 + 1),
             r.phi.clone(),
-            (n_cands, n_refined),
+            Counts {
+                candidates: n_cands,
+                refined: n_refined,
+                outside_table: n_outside,
+            },
         )
     })
     .ok_or_else(|| Error::Invalid("stability guard: a system without modes".into()))
@@ -473,9 +508,9 @@ pub struct FdSearch {
     pub stability: Stability,
     /// (U, least damping ratio in %) at every scanned speed.
     pub curve: Vec<(f64, f64)>,
-    /// Why the search stopped below `u_max`, if it did (a root's frequency left the
-    /// database's table: never extrapolated).
-    pub stopped: Option<String>,
+    /// The most p-k refinements at one scanned speed that left the database's frequency
+    /// range and were judged on the start system ([`Counts::outside_table`]).
+    pub beyond_table: usize,
 }
 
 /// The critical speed on the ray `qs` with the frequency-dependent hydrodynamics `hydro`:
@@ -483,30 +518,24 @@ pub struct FdSearch {
 /// `u_max`, and at the first U where it is ≤ 0 a bisection to `u_tol` (at most 40 steps).
 /// Flutter or divergence by the crossing root's frequency. The critical root's modal
 /// participation is its start-system eigenvector's; `branch` and `root0` are the start
-/// system's root at U = 0 of the same dominant mode. A frequency outside the database's
-/// table ends the search there, as stable up to the last speed evaluated, with the reason
-/// in [`FdSearch::stopped`].
+/// system's root at U = 0 of the same dominant mode. A root whose refinement leaves the
+/// database's frequencies is judged on the start system ([`Counts`]), and
+/// [`FdSearch::beyond_table`] says how many.
 pub fn fd_critical(qs: &QsProblem, hydro: &ModalHydro, opt: &SearchOptions) -> Result<FdSearch> {
     opt.validate()?;
     let mut curve = Vec::new();
     let mut prev = 0.0;
     let mut k = 1usize;
     let mut hit: Option<(f64, f64)> = None;
-    let mut stopped = None;
+    let mut beyond_table = 0;
     loop {
         let u = (k as f64 * opt.du).min(opt.u_max);
-        match fd_least(&qs.at(u), hydro, true) {
-            Ok(((z, _, _), _, _)) => {
-                curve.push((u, 100.0 * z));
-                if z <= 0.0 {
-                    hit = Some((prev, u));
-                    break;
-                }
-            }
-            Err(e) => {
-                stopped = Some(format!("at {u:.2} m/s: {e}"));
-                break;
-            }
+        let ((z, _, _), _, counts) = fd_least(&qs.at(u), hydro, true)?;
+        beyond_table = beyond_table.max(counts.outside_table);
+        curve.push((u, 100.0 * z));
+        if z <= 0.0 {
+            hit = Some((prev, u));
+            break;
         }
         prev = u;
         if u >= opt.u_max {
@@ -518,7 +547,7 @@ pub fn fd_critical(qs: &QsProblem, hydro: &ModalHydro, opt: &SearchOptions) -> R
         return Ok(FdSearch {
             stability: Stability::Stable { u_max: prev },
             curve,
-            stopped,
+            beyond_table,
         });
     };
     for _ in 0..40 {
@@ -560,7 +589,7 @@ pub fn fd_critical(qs: &QsProblem, hydro: &ModalHydro, opt: &SearchOptions) -> R
             root0,
         }),
         curve,
-        stopped,
+        beyond_table,
     })
 }
 

@@ -610,22 +610,15 @@ fn write_outputs(
                     .fold(opt.u_max, f64::min)
             )),
         }
-        let stopped: Vec<String> = rows
+        let beyond: usize = rows
             .iter()
-            .filter_map(|r| {
-                r.hydro_pk
-                    .as_ref()
-                    .and_then(|s| s.stopped.as_ref())
-                    .map(|why| format!("{}° {why}", r.direction))
-            })
-            .collect();
-        if !stopped.is_empty() {
+            .filter_map(|r| r.hydro_pk.as_ref().map(|s| s.beyond_table))
+            .max()
+            .unwrap_or(0);
+        if beyond > 0 {
             notes.push(format!(
-                "{}: the p-k search stopped below U_max in {} of {} directions, where a root left the hydrodynamic database's frequencies (never extrapolated); `critical.csv` gives the speed reached (stable_up_to_mps). First: {}",
-                pair.label(),
-                stopped.len(),
-                rows.len(),
-                stopped[0]
+                "{}: at some speeds up to {beyond} roots of the p-k search left the hydrodynamic database's frequencies; they were judged on the start system (the fixed-period added mass, no radiation damping), never on extrapolated matrices",
+                pair.label()
             ));
         }
     }
