@@ -396,3 +396,53 @@ fn a_root_leaving_the_table_is_judged_on_the_start_system_and_counted() {
     let z0 = start.iter().map(|r| r.zeta()).fold(f64::INFINITY, f64::min);
     assert!((z - z0).abs() < 1e-9, "{z} against {z0}");
 }
+
+/// Table 9's cut-offs above the database's 0.7 Hz are not run with frequency-dependent
+/// hydrodynamics (never extrapolated), each with its reason; the others are.
+#[test]
+fn table_9_rows_beyond_the_database_are_not_run_and_say_why() {
+    let hm = skewwind::response::hydro::parse_hydro(
+        "frequency-dependent",
+        0.0,
+        1.0,
+        1025.0,
+        skewwind::response::hydro::SHIPPED,
+    )
+    .unwrap();
+    let base = BridgeBase::with_hydro(4, &hm).unwrap();
+    let p = base.problem_with(&hm).unwrap();
+    let model = coefficients::load("bjornafjord-constrained").unwrap();
+    let aero = Aero {
+        formulation: formulation::by_id("costa3d").unwrap(),
+        model: model.as_ref(),
+        section: Section::default(),
+        variant: Variant::Full6,
+    };
+    let rows =
+        response::sensitivity::run(9, &p, &aero, &cfg(true), Weights::Author, &|_, _| {}).unwrap();
+    assert_eq!(rows.len(), 6);
+    for r in &rows {
+        if r.value > 0.7 {
+            assert!(
+                r.ours.iter().all(|x| x.is_nan()),
+                "{}: {:?}",
+                r.value,
+                r.ours
+            );
+            let n = r.note.as_deref().unwrap_or("");
+            assert!(n.contains("pontoon_bem.json") && n.contains("0.7"), "{n}");
+        } else {
+            assert!(r.note.is_none(), "{}: {:?}", r.value, r.note);
+            assert!(
+                r.ours.iter().all(|x| x.is_finite() && *x > 0.0),
+                "{:?}",
+                r.ours
+            );
+        }
+    }
+    let md = response::sensitivity::to_markdown(9, &rows);
+    assert!(
+        md.contains("Not run, 0.75:") && md.contains("Not run, 2:"),
+        "{md}"
+    );
+}

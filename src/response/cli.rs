@@ -201,9 +201,10 @@ pub fn wind_params(
 }
 
 /// The equal-area grid from the base case (`derivations/response.md` § 9): LC1 (280°), the
-/// default formulation, the constrained fit, `6dof`, on `base_bins` uniform bins.
+/// default formulation, the constrained fit, `6dof`, on `base_bins` uniform bins, on the
+/// modes and hydrodynamics of `problem` (the run's `--hydro`).
 pub fn build_equal_area(
-    base: &BridgeBase,
+    problem: &ResponseProblem,
     n: usize,
     base_bins: usize,
     fmin: f64,
@@ -211,7 +212,6 @@ pub fn build_equal_area(
     backbone: usize,
     weights: Weights,
 ) -> Result<FrequencyGrid> {
-    let problem = base.problem(HydroDamping { zeta: 0.0 })?;
     let model = coefficients::load(compare::DEFAULT_COEFFICIENTS)?;
     let aero = Aero {
         formulation: formulation::default_formulation(),
@@ -230,11 +230,11 @@ pub fn build_equal_area(
         // bins where the base case's spectra have their area (§ 9)
         allow_unstable: true,
     };
-    let env = sensitivity::envelopes(&problem, &aero, &cfg)?;
+    let env = sensitivity::envelopes(problem, &aero, &cfg)?;
     grid::equal_area(&cfg.grid.f, &env, n, backbone, weights)
 }
 
-fn make_grid(a: &ResponseArgs, base: &BridgeBase) -> Result<FrequencyGrid> {
+fn make_grid(a: &ResponseArgs, problem: &ResponseProblem) -> Result<FrequencyGrid> {
     if let Some(p) = &a.grid_file {
         let text = std::fs::read_to_string(p).map_err(|e| Error::Io {
             path: p.clone(),
@@ -254,7 +254,7 @@ fn make_grid(a: &ResponseArgs, base: &BridgeBase) -> Result<FrequencyGrid> {
                 )
             } else {
                 build_equal_area(
-                    base,
+                    problem,
                     a.bins,
                     a.base_bins,
                     a.fmin,
@@ -490,24 +490,6 @@ fn run_inner(a: ResponseArgs) -> Result<String> {
             Some((path.clone(), st))
         }
     };
-    if let Some(p) = &a.write_grid {
-        let base = BridgeBase::thesis(a.modes)?;
-        let g = build_equal_area(
-            &base,
-            a.bins,
-            a.base_bins,
-            a.fmin,
-            a.fmax,
-            a.backbone,
-            a.weights,
-        )?;
-        write(Path::new(p), &g.to_csv())?;
-        return Ok(format!("wrote {p}: {}\n", g.label));
-    }
-    let out = a
-        .out
-        .clone()
-        .ok_or_else(|| Error::Invalid("--out DIR is required".into()))?;
     let spectra_nodes: Vec<usize> = match &a.spectra_at {
         None => Vec::new(),
         Some(s) => s
@@ -535,9 +517,29 @@ fn run_inner(a: ResponseArgs) -> Result<String> {
         a.hydro_rho,
         super::hydro::SHIPPED,
     )?;
+    if let Some(p) = &a.write_grid {
+        let base = BridgeBase::with_hydro(a.modes, &hm)?;
+        let problem = base.problem_with_damping(&hm, extra)?;
+        let g = build_equal_area(
+            &problem,
+            a.bins,
+            a.base_bins,
+            a.fmin,
+            a.fmax,
+            a.backbone,
+            a.weights,
+        )?;
+        write(Path::new(p), &g.to_csv())?;
+        return Ok(format!("wrote {p}: {}\n", g.label));
+    }
+    let out = a
+        .out
+        .clone()
+        .ok_or_else(|| Error::Invalid("--out DIR is required".into()))?;
     create_dir(&out)?;
     let base = BridgeBase::with_hydro(a.modes, &hm)?;
-    let grid = make_grid(&a, &base)?;
+    let problem = base.problem_with_damping(&hm, extra)?;
+    let grid = make_grid(&a, &problem)?;
     let cfg = RunConfig {
         wind,
         inclination: a.inclination.to_radians(),
@@ -566,7 +568,6 @@ fn run_inner(a: ResponseArgs) -> Result<String> {
     if let Some(set) = a.compare {
         return run_compare(set, &base, &hm, &cfg, &directions, &out);
     }
-    let problem = base.problem_with_damping(&hm, extra)?;
     let aero = Aero {
         formulation: f,
         model: model.as_ref(),

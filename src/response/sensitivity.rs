@@ -34,6 +34,8 @@ pub struct Row {
     pub thesis: [f64; 6],
     /// Ours, the same order (NaN where not run).
     pub ours: [f64; 6],
+    /// Why a row was not run, if it was not.
+    pub note: Option<String>,
 }
 
 /// The printed rows of table `t`: (parameter value, six percentages).
@@ -141,6 +143,7 @@ pub fn run(
                     value: v,
                     thesis: p,
                     ours,
+                    note: None,
                 });
                 progress(i + 1, n);
             }
@@ -154,6 +157,7 @@ pub fn run(
                     value: v,
                     thesis: p,
                     ours,
+                    note: None,
                 });
                 progress(i + 1, n);
             }
@@ -166,11 +170,24 @@ pub fn run(
                 } else {
                     FrequencyGrid::uniform(v, 0.5, 2048, weights)?
                 };
-                let ours = percent(&max_yzrx(problem, aero, &uncheck(g))?, &reference);
+                // a cut-off beyond the hydrodynamic database's frequencies is not run (never
+                // extrapolated): the row says why
+                let outside = problem
+                    .hydro
+                    .as_ref()
+                    .and_then(|h| h.check_covers(&g.f).err());
+                let (ours, note) = match outside {
+                    Some(e) => ([f64::NAN; 6], Some(e.to_string())),
+                    None => (
+                        percent(&max_yzrx(problem, aero, &uncheck(g))?, &reference),
+                        None,
+                    ),
+                };
                 out.push(Row {
                     value: v,
                     thesis: p,
                     ours,
+                    note,
                 });
                 progress(i + 1, n);
             }
@@ -186,6 +203,7 @@ pub fn run(
                     value: v,
                     thesis: p,
                     ours,
+                    note: None,
                 });
                 progress(i + 1, n);
             }
@@ -250,6 +268,11 @@ pub fn to_markdown(t: u32, rows: &[Row]) -> String {
             }
         }
         s.push('\n');
+    }
+    for r in rows {
+        if let Some(n) = &r.note {
+            s.push_str(&format!("\nNot run, {}: {n}\n", r.value));
+        }
     }
     s
 }
