@@ -9,6 +9,7 @@ use skewwind::compare::{
 };
 use skewwind::formulation::consultancy::{self, Projected, Reading, CONSULTANCY};
 use skewwind::formulation::costa3d::{self, COSTA3D};
+use skewwind::formulation::kinematics;
 use skewwind::formulation::scanlan::NAMES;
 use skewwind::formulation::zhu::{flutter as zf, ZHU};
 use skewwind::formulation::{self, DynFormulation, Section, SelfExcited, Setting};
@@ -127,8 +128,8 @@ fn from_record(rec: &record::Matrices, q: Quantity) -> (Option<f64>, Option<f64>
 fn dropped(st: &Setting) -> Jet {
     let p = Projected::new(st.model);
     let sp = Setting { model: &p, ..*st };
-    let full = costa3d::c_gw_jet(st).unwrap();
-    let proj = costa3d::c_gw_jet(&sp).unwrap();
+    let full = kinematics::c_gw_jet(st).unwrap();
+    let proj = kinematics::c_gw_jet(&sp).unwrap();
     Jet {
         c: full.c - proj.c,
         d_beta: full.d_beta - proj.d_beta,
@@ -150,7 +151,7 @@ fn predicted(key: &str, q: Quantity, st: &Setting) -> Option<f64> {
         ("costa3d.closed_form" | "zhu.jacobian", _) => Some(0.0),
         ("zhu.closed_form", Quantity::Buffeting(..)) => Some(0.0),
         ("zhu.closed_form", Quantity::Flutter(i)) => {
-            let gw = costa3d::c_gw_jet(st).unwrap();
+            let gw = kinematics::c_gw_jet(st).unwrap();
             let d = zf::p3_h3_a3_difference(b, t, &gw);
             Some(match i {
                 2 => d[0],
@@ -161,11 +162,11 @@ fn predicted(key: &str, q: Quantity, st: &Setting) -> Option<f64> {
             })
         }
         ("consultancy.jacobian", Quantity::Buffeting(r, c)) => {
-            Some(-costa3d::a_b_gw_from_jet(st, &dropped(st))[(r, c)])
+            Some(-kinematics::a_b_gw_from_jet(st, &dropped(st))[(r, c)])
         }
         ("consultancy.closed_form", Quantity::Buffeting(r, c)) => Some(
             consultancy::a_b_difference_predicted(st, Reading::Inclination).unwrap()[(r, c)]
-                - costa3d::a_b_gw_from_jet(st, &dropped(st))[(r, c)],
+                - kinematics::a_b_gw_from_jet(st, &dropped(st))[(r, c)],
         ),
         _ => None,
     }
@@ -367,7 +368,7 @@ fn the_sizes_printed_on_the_comparison_page() {
     let m = load("example").unwrap();
     for b in (1..12).map(|k| 15.0 * k as f64) {
         let st = setting(m.as_ref(), b, 0.0);
-        let gw = costa3d::c_gw_jet(&st).unwrap();
+        let gw = kinematics::c_gw_jet(&st).unwrap();
         let want = gw.c[1] * b.to_radians().sin();
         assert!((d("k2H3", b, 0.0) - want).abs() < 1e-9, "β {b}");
         assert!(want.abs() > 0.03, "β {b}: {want}");

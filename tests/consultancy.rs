@@ -12,7 +12,7 @@ use skewwind::formulation::consultancy::{
     self, checks, frames, table, Projected, Reading, CONSULTANCY, CONSULTANCY_NORMAL_PLANE,
 };
 use skewwind::formulation::{
-    by_id, costa3d, ActiveInputs, DynFormulation, Section, SelfExcited, Setting,
+    by_id, costa3d, kinematics, ActiveInputs, DynFormulation, Section, SelfExcited, Setting,
 };
 use skewwind::frames::{normal_plane::side, r_x, r_y, r_z, MeanWind};
 use skewwind::Error;
@@ -116,15 +116,15 @@ proptest! {
         let j = CONSULTANCY.a_b_gw_jacobian(&st).unwrap();
         let e90 = costa3d::a_b_gw_printed(&sp).unwrap();
         prop_assert!(rel_err(j.as_slice(), e90.as_slice()) < 1e-10);
-        let full = costa3d::c_gw_jet(&st).unwrap();
-        let proj = costa3d::c_gw_jet(&sp).unwrap();
+        let full = kinematics::c_gw_jet(&st).unwrap();
+        let proj = kinematics::c_gw_jet(&sp).unwrap();
         let dropped = skewwind::coefficients::Jet {
             c: full.c - proj.c,
             d_beta: full.d_beta - proj.d_beta,
             d_theta: full.d_theta - proj.d_theta,
         };
         let diff = costa3d::a_b_gw_jacobian(&st).unwrap() - j;
-        let pred = costa3d::a_b_gw_from_jet(&st, &dropped);
+        let pred = kinematics::a_b_gw_from_jet(&st, &dropped);
         prop_assert!((diff - pred).norm() <= 1e-10 * costa3d::a_b_gw_jacobian(&st).unwrap().norm());
         // the projection leaves exactly C_Yv = C_rXu = C_rZw = 0 in the wind system
         for k in [1usize, 3, 5] {
@@ -207,7 +207,7 @@ fn j_r(r: Reading, beta: f64, theta: f64) -> Matrix2<f64> {
 fn predicted(r: Reading, st: &Setting) -> (Matrix6x3<f64>, Matrix6x3<f64>) {
     let p = Projected::new(st.model);
     let sp = Setting { model: &p, ..*st };
-    let jet = costa3d::c_gw_jet(&sp).unwrap();
+    let jet = kinematics::c_gw_jet(&sp).unwrap();
     let (b, t) = (st.wind.beta(), st.wind.theta());
     let jinv = j_r(r, b, t).try_inverse().unwrap();
     let mut d = Matrix6x3::zeros();

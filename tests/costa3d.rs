@@ -6,6 +6,7 @@ use proptest::prelude::*;
 use skewwind::audit::{self, rel_err, Sample, Status};
 use skewwind::coefficients::{DynModel, Jet, Polynomial};
 use skewwind::formulation::costa3d::{self, checks::CHECKS};
+use skewwind::formulation::kinematics;
 use skewwind::formulation::{Section, Setting};
 use skewwind::frames::MeanWind;
 use std::f64::consts::PI;
@@ -68,9 +69,9 @@ fn a_wrong_entry_in_eq90_is_caught() {
     let m = Polynomial::example().unwrap();
     let st = example_setting(&m, 30.0, 5.0);
     let j = costa3d::a_b_gw_jacobian(&st).unwrap();
-    let jet = costa3d::c_gw_jet(&st).unwrap();
+    let jet = kinematics::c_gw_jet(&st).unwrap();
     for (r, c) in [(0, 1), (1, 1), (2, 1), (4, 1), (5, 2)] {
-        let mut wrong = costa3d::a_b_gw_from_jet(&st, &jet);
+        let mut wrong = kinematics::a_b_gw_from_jet(&st, &jet);
         wrong[(r, c)] *= 1.01;
         let e = rel_err(wrong.as_slice(), j.as_slice());
         assert!(e > 1e-6, "entry ({r},{c}): {e:e}");
@@ -85,7 +86,7 @@ fn eq90_with_ls_instead_of_gw_coefficients_is_wrong() {
     let st = example_setting(&m, 30.0, 5.0);
     let j = costa3d::a_b_gw_jacobian(&st).unwrap();
     let ls: Jet = m.jet(st.wind.beta(), st.wind.theta()).unwrap();
-    let wrong: Matrix6x3<f64> = costa3d::a_b_gw_from_jet(&st, &ls);
+    let wrong: Matrix6x3<f64> = kinematics::a_b_gw_from_jet(&st, &ls);
     assert!(rel_err(wrong.as_slice(), j.as_slice()) > 1e-2);
 }
 

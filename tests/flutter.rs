@@ -8,10 +8,11 @@ use skewwind::coefficients::{c_gw, load};
 use skewwind::flutter::checks::{sample_frame, ELEMENT_L};
 use skewwind::flutter::*;
 use skewwind::formulation::costa3d::flutter::{
-    closed_form_from_jet, derivatives_closed_form, derivatives_from_printed_matrices,
+    derivatives_closed_form, derivatives_from_printed_matrices,
 };
 use skewwind::formulation::costa3d::motion::*;
-use skewwind::formulation::costa3d::{c_gw_jet, COSTA3D};
+use skewwind::formulation::costa3d::COSTA3D;
+use skewwind::formulation::kinematics::{c_gw_jet, closed_form_from_jet, rotation_vector_matrix};
 use skewwind::formulation::normal::classic_normal_wind;
 use skewwind::formulation::{Section, Setting};
 use skewwind::frames::MeanWind;

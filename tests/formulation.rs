@@ -118,7 +118,7 @@ proptest! {
                 prop_assert!(rel_err(hr.as_slice(), blk.as_slice()) < 1e-11);
             }
             let a = s.direction * (0.2 * s.wind.u());
-            let fast = formulation::costa3d::aero_force_gw_eq73(&st, &a);
+            let fast = formulation::kinematics::quasi_steady::aero_force_gw_eq73(&st, &a);
             if f.info().id == "costa3d" {
                 let slow = f.force(&st, &Motion::turbulence(a)).unwrap();
                 prop_assert!(rel_err(fast.unwrap().as_slice(), slow.as_slice()) < 1e-12);

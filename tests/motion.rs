@@ -5,6 +5,8 @@ use proptest::prelude::*;
 use skewwind::audit::{registry, rel_err, Sample};
 use skewwind::formulation::costa3d::motion::*;
 use skewwind::formulation::costa3d::{a_b_gw_jacobian, buffeting_force_gw};
+use skewwind::formulation::kinematics::relative::*;
+use skewwind::formulation::kinematics::rotation::*;
 use skewwind::scalar::jacobian;
 
 mod common;
@@ -135,7 +137,7 @@ fn mutation_a_delta_entry_is_caught() {
     assert!(rel_err(m.as_slice(), j.as_slice()) > 1e3 * TOL);
     // Drop the sin θ term of the (f_Zw, Δ_rZw) entry.
     let mut m2 = p;
-    let jet = skewwind::formulation::costa3d::c_gw_jet(&st).unwrap();
+    let jet = skewwind::formulation::kinematics::linear::c_gw_jet(&st).unwrap();
     let q = 0.5 * st.section.rho() * st.wind.u().powi(2) * st.section.b();
     m2[(2, 5)] += q * jet.c[1] * st.wind.theta().sin() / st.wind.theta().cos();
     assert!(rel_err(m2.as_slice(), j.as_slice()) > 1e3 * TOL);

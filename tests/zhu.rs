@@ -9,6 +9,7 @@ use proptest::prelude::*;
 use skewwind::audit::{self, rel_err, SampleSet, Status};
 use skewwind::coefficients::{DynModel, Jet, Polynomial};
 use skewwind::formulation::costa3d::{self, COSTA3D};
+use skewwind::formulation::kinematics;
 use skewwind::formulation::scanlan::{FlutterDerivatives, NAMES};
 use skewwind::formulation::zhu::checks::{self as zc, CHECKS};
 use skewwind::formulation::zhu::flutter::{self as zf, P5Variant};
@@ -124,7 +125,7 @@ proptest! {
         let a = s.direction * (0.1 * s.wind.u());
         let ang = zhu::instantaneous_angles(&st, &ax, &a).unwrap();
         let zt = zhu::t_lwbar_lwtilde(&ax, &ang);
-        let ct = costa3d::t_gw_lw_exact(&st, &a).unwrap();
+        let ct = kinematics::t_gw_lw_exact(&st, &a).unwrap();
         prop_assert!((zt - p().transpose() * ct * p()).norm() < 1e-12, "{}", s.label());
     }
 
@@ -147,7 +148,7 @@ proptest! {
         let own = zhu::zhu_axes(&s.wind);
         let a = Vector3::new(0.3, -0.7, 0.4);
         let lin = zhu::t_lwbar_lwtilde_linear(&own.t_lr_gw, st.wind.u(), &a);
-        let eq82 = p().transpose() * costa3d::t_gw_lw_linear(&st, &a) * p();
+        let eq82 = p().transpose() * kinematics::t_gw_lw_linear(&st, &a) * p();
         prop_assert!((lin - eq82).norm() < 1e-12);
     }
 
@@ -175,9 +176,9 @@ proptest! {
     fn epsilon_is_the_parity_of_eqs_109_117(s in sample_strategy()) {
         let (b, t) = (s.wind.beta(), s.wind.theta());
         let (bb, sgn) = zhu::beta_bar_exact(b);
-        let jet = costa3d::c_gw_jet(&s.setting()).unwrap();
-        let at_b = costa3d::flutter::closed_form_from_jet(b, t, &jet);
-        let at_bb = zf::to_ls_convention(&costa3d::flutter::closed_form_from_jet(bb, t, &jet), sgn);
+        let jet = kinematics::c_gw_jet(&s.setting()).unwrap();
+        let at_b = kinematics::closed_form_from_jet(b, t, &jet);
+        let at_bb = zf::to_ls_convention(&kinematics::closed_form_from_jet(bb, t, &jet), sgn);
         prop_assert!(rel_err(&at_bb.0, &at_b.0) < 1e-12);
     }
 }
@@ -296,7 +297,7 @@ fn the_folded_yaw_has_the_wrong_sign_and_the_flip_fixes_it() {
     let (_, jc) = jacobian::<3, 1, Error>(
         |a| {
             Ok(SVector::<_, 1>::new(
-                costa3d::instantaneous_angles(&st, &a)?.beta,
+                kinematics::instantaneous_angles(&st, &a)?.beta,
             ))
         },
         &SVector::zeros(),
@@ -557,7 +558,7 @@ fn claim_b_agree_at_theta_0_is_refuted() {
         let st = setting(&m, b, 0.0);
         let e = skewwind::flutter::derivatives_jacobian(&COSTA3D, &st).unwrap();
         let z = ZHU.flutter_printed(&st).unwrap().printed().unwrap();
-        let gw = costa3d::c_gw_jet(&st).unwrap();
+        let gw = kinematics::c_gw_jet(&st).unwrap();
         let (sb, cb) = deg(b).sin_cos();
         let want = [gw.c[2] * sb * sb, gw.c[1] * sb, gw.c[5] * sb * cb];
         for (k, i) in [2usize, 8, 14].iter().enumerate() {
@@ -598,7 +599,7 @@ fn stiffness_difference_is_rank_one_and_both_parts_are_needed() {
     let (mut drop_yaw, mut drop_t) = (0.0f64, 0.0f64);
     for s in &set.samples {
         let st = s.setting();
-        let gw = costa3d::c_gw_jet(&st).unwrap();
+        let gw = kinematics::c_gw_jet(&st).unwrap();
         let (yaw, missing_t) = zm::a_delta_gw_difference_parts(&st, &gw);
         assert!(zc::a_delta_difference_error(s, &(yaw + missing_t)).unwrap() < 1e-12);
         drop_yaw = drop_yaw.max(zc::a_delta_difference_error(s, &missing_t).unwrap());
@@ -637,12 +638,12 @@ fn the_yaw_error_of_eq5_12b() {
         let r_gw = st.wind.t_gw_ls() * r_ls;
         let mo = Motion::displaced(Vector6::new(0.0, 0.0, 0.0, r_gw[0], r_gw[1], r_gw[2]));
         let zhu = zm::beta_tt_reconstructed(&st, &mo) - st.wind.beta();
-        let exact = costa3d::motion::beta_tt_linear(&st, &mo) - st.wind.beta();
+        let exact = kinematics::beta_tt_linear(&st, &mo) - st.wind.beta();
         let (sb, cb) = deg(b).sin_cos();
         let want = deg(t).tan() * (sb * r_ls[0] - cb * r_ls[1]);
         assert!((zhu - exact - want).abs() < 1e-14, "β {b} θ {t}");
         let th = zm::theta_tt_reconstructed(&st, &mo);
-        assert!((th - costa3d::motion::theta_tt_linear(&st, &mo)).abs() < 1e-15);
+        assert!((th - kinematics::theta_tt_linear(&st, &mo)).abs() < 1e-15);
     }
 }
 
@@ -672,7 +673,7 @@ fn claim_c_sizes_for_the_example_model() {
             "β {b} θ {t}: {}",
             costa.0[4]
         );
-        let gw = costa3d::c_gw_jet(&st).unwrap();
+        let gw = kinematics::c_gw_jet(&st).unwrap();
         assert!((d - zf::p5_typo_effect(st.wind.beta(), st.wind.theta(), &gw)).abs() < 1e-13);
     }
     // no effect at β = 0°, 180°, or where |β| = |θ|
@@ -692,7 +693,7 @@ fn claim_c_check_catches_a_typo_effect_computed_in_the_wrong_axes() {
     let set = small_set();
     let mut worst = 0.0f64;
     for s in set.samples.iter().filter(|s| s.wind.beta().cos() < -0.1) {
-        let gw = costa3d::c_gw_jet(&s.setting()).unwrap();
+        let gw = kinematics::c_gw_jet(&s.setting()).unwrap();
         let (b, t) = (s.wind.beta(), s.wind.theta());
         let wrong = gw.d_theta[1] * b.sin() * (b.cos() - t.cos());
         worst = worst.max(zc::p5_typo_error(s, wrong).unwrap());
@@ -771,7 +772,7 @@ fn erratum_checks_reproduce_and_claim_checks_can_fail() {
     let mut worst = 0.0f64;
     for s in &set.samples {
         let st = s.setting();
-        let gw = costa3d::c_gw_jet(&st).unwrap();
+        let gw = kinematics::c_gw_jet(&st).unwrap();
         let mut exp = zc::expected_stiffness_difference(s.wind.beta(), s.wind.theta(), &gw);
         exp.0[8] -= gw.c[1] * s.wind.beta().sin();
         let z = ZHU.flutter_printed(&st).unwrap().printed().unwrap();

@@ -4,7 +4,7 @@
 use super::{c_ae, k_ae, t_gs_gw};
 use crate::check::{rel_err, Check, Measure, Measured, Run, Sample};
 use crate::error::{Error, Result};
-use crate::formulation::costa3d::motion::rotation_vector_matrix;
+use crate::formulation::kinematics::rotation::rotation_vector_matrix;
 use crate::formulation::{default_formulation, Form};
 use crate::frames::block6;
 use nalgebra::{Matrix3, Matrix6, Vector3};

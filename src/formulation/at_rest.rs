@@ -9,7 +9,7 @@
 
 use super::Motion;
 use crate::error::Result;
-use nalgebra::{Const, SVector, U1};
+use nalgebra::{Const, SVector, Vector3, Vector6, U1};
 use num_dual::DualSVec64;
 
 /// The dual number of the three passes.
@@ -84,6 +84,20 @@ pub fn linearise(
         }
     }
     Ok(lin)
+}
+
+/// A finite motion for the finite-amplitude checks: 10 % relative turbulence and
+/// velocity, 0.05 rad of rotation and 1 m of translation, along the sample's direction,
+/// times `eps`.
+pub fn finite_motion(s: &crate::check::Sample, eps: f64) -> Motion<f64> {
+    let d = s.direction;
+    let u = s.wind.u();
+    let e = Vector3::new(d[1], d[2], d[0]);
+    Motion {
+        a: d * (0.1 * u * eps),
+        delta: Vector6::new(d[2], d[0], d[1], 0.05 * e[0], 0.05 * e[1], 0.05 * e[2]) * eps,
+        delta_dot: Vector6::new(e[0], e[1], e[2], d[0], d[1], d[2]) * (0.1 * u * eps),
+    }
 }
 
 #[cfg(test)]

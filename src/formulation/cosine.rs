@@ -12,9 +12,11 @@
 //! The mirror matters for a wind from behind the girder (|β| > 90°): there $`T_{sym}`$ flips
 //! $`C_y`$ and $`C_{rx}`$, so the drag still points downwind. Eq. 212 read literally on
 //! ]−180°, 180°] would push the girder upwind.
-//! The force is then the 3D approach's (eqs 61–72, 91–93) with $`C^{Cos}`$ in place of
-//! $`C_{Ls}`$, and its printed linear forms are the 3D approach's (eqs 90, 101–103, 109–117)
-//! evaluated with $`C^{Cos}`$ and its derivatives.
+//! The force is then the 3D approach's (eqs 61–72, 91–93, the kernel's
+//! [`super::kinematics::quasi_steady`]) with $`C^{Cos}`$ in place of $`C_{Ls}`$, and its printed
+//! linear forms are the 3D approach's closed forms (eqs 90, 101–103, 109–117, the kernel's
+//! [`super::kinematics::linear`] and [`super::kinematics::flutter`]) evaluated with $`C^{Cos}`$
+//! and its derivatives.
 //!
 //! A model that is already cosine-mapped (a coefficient file of schema `"model": "cosine"`,
 //! e.g. `bjornafjord-cosine`) is refused: the mapping would be applied twice.
@@ -22,7 +24,10 @@
 //! The relations of the cosine rule to the 2D approach and to the 3D approach are the
 //! subject of `derivations/cosine-rule.md` (issue 12).
 
-use super::costa3d::{self, motion};
+use super::kinematics::{
+    a_b_gw_from_jet, a_delta_gw_from_jet, a_deltadot_gw_from_jet, aero_force_gw_eq73, c_gw_jet,
+    closed_form_from_jet, motion_force_gw_eq91, Rotation,
+};
 use super::{
     ActiveInputs, CoefficientInput, Equations, FlutterDerivatives, Form, Formulation, Info, Motion,
     SelfExcited, Setting,
@@ -133,34 +138,39 @@ impl Formulation for Cosine {
     }
     fn force_gw<D: Real>(&self, s: &Setting, m: &Motion<D>) -> Result<Vector6<D>> {
         let cm = CosineMapped::new(s.model);
-        motion::motion_force_gw_eq91(&mapped(s, &cm), m, motion::Rotation::Vector)
+        motion_force_gw_eq91(&mapped(s, &cm), m, Rotation::Vector)
     }
     fn turbulence_force_gw<D: Real>(&self, s: &Setting, a: &Vector3<D>) -> Result<Vector6<D>> {
         let cm = CosineMapped::new(s.model);
-        costa3d::aero_force_gw_eq73(&mapped(s, &cm), a)
+        aero_force_gw_eq73(&mapped(s, &cm), a)
     }
     fn a_b_gw_printed(&self, s: &Setting) -> Result<Form<Matrix6x3<f64>>> {
         let cm = CosineMapped::new(s.model);
-        Ok(Form::Printed(costa3d::a_b_gw_printed(&mapped(s, &cm))?))
+        let ms = mapped(s, &cm);
+        Ok(Form::Printed(a_b_gw_from_jet(&ms, &c_gw_jet(&ms)?)))
     }
     fn a_delta_gw_printed(&self, s: &Setting) -> Result<Form<Matrix6<f64>>> {
         let cm = CosineMapped::new(s.model);
-        Ok(Form::Printed(motion::a_delta_gw_printed(&mapped(s, &cm))?))
+        let ms = mapped(s, &cm);
+        Ok(Form::Printed(a_delta_gw_from_jet(&ms, &c_gw_jet(&ms)?)))
     }
     fn a_deltadot_gw_printed(&self, s: &Setting) -> Result<Form<Matrix6<f64>>> {
         let cm = CosineMapped::new(s.model);
-        Ok(Form::Printed(motion::a_deltadot_gw_printed(&mapped(
-            s, &cm,
-        ))?))
+        let ms = mapped(s, &cm);
+        Ok(Form::Printed(a_deltadot_gw_from_jet(&ms, &c_gw_jet(&ms)?)))
     }
     fn flutter_printed(&self, s: &Setting) -> Result<Form<FlutterDerivatives>> {
         let cm = CosineMapped::new(s.model);
-        Ok(Form::Printed(costa3d::flutter::derivatives_closed_form(
-            &mapped(s, &cm),
-        )?))
+        let ms = mapped(s, &cm);
+        let j = c_gw_jet(&ms)?;
+        Ok(Form::Printed(closed_form_from_jet(
+            ms.wind.beta(),
+            ms.wind.theta(),
+            &j,
+        )))
     }
     fn checks(&self) -> Vec<&'static Check> {
-        CHECKS.iter().chain(super::relations::CHECKS).collect()
+        CHECKS.iter().collect()
     }
 }
 
@@ -260,7 +270,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::a_b_gw_printed", "formulation::cosine::CosineMapped::c_ls"],
+        code: &["formulation::kinematics::linear::a_b_gw_from_jet", "formulation::cosine::CosineMapped::c_ls"],
         run: Run::MeanWind(check_a_b),
     },
 ];

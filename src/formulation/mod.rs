@@ -22,6 +22,25 @@
 //! **Outputs are always in Gw, from Ls coefficients**, whatever the native system of the
 //! theory, so that two formulations compare entry by entry.
 //!
+//! **Who may name whom.** The modules of this folder sit in three tiers:
+//! * the **shared kernel and tools**: [`kinematics`] (the wind an element sees, its
+//!   rotation, the transforms and the exact quasi-steady force, with its closed-form
+//!   linearisation), [`scanlan`] (the flutter-derivative layout), [`at_rest`],
+//!   [`second_order`] and [`cache`] (what the audit checks share). They name no theory.
+//! * the **theories**: [`costa3d`], [`normal`], [`costa2d`], [`cosine`], [`zhu`],
+//!   [`consultancy`]. A theory names the kernel, the tools, this module's interface and the
+//!   lower layers ([`crate::frames`], [`crate::coefficients`], …), **never another
+//!   theory**. What two theories share (costa3d's force, which the cosine rule and Zhu's
+//!   motion model reuse; the closed forms the cosine rule evaluates at its own
+//!   coefficients; the kinematics every check compares against) is in the kernel.
+//! * the **relations**: [`relations`], the checks that compare named theories. It may name
+//!   any theory, and no theory names it: this module (which lists every theory in
+//!   [`ALL`]) lists its checks with one formulation's own ([`relations::listed_with`],
+//!   through [`DynFormulation::checks`]).
+//!
+//! `tests/layers.rs` enforces it with the crate's other layer rules: no cycle between the
+//! modules of a folder.
+//!
 //! **Adding a theory** is one module implementing [`Formulation`] plus one line in [`ALL`]
 //! (`derivations/AUTHORING.md` has the checklist). Every consumer — `matrices`, `flutter`,
 //! the golden tables, the audit, the book pages — goes through [`DynFormulation`] and
@@ -33,6 +52,7 @@ pub mod consultancy;
 pub mod cosine;
 pub mod costa2d;
 pub mod costa3d;
+pub mod kinematics;
 pub mod normal;
 pub mod relations;
 pub mod scanlan;
@@ -602,7 +622,9 @@ impl<F: Formulation> DynFormulation for F {
         Formulation::flutter_printed(self, s)
     }
     fn checks(&self) -> Vec<&'static Check> {
-        Formulation::checks(self)
+        let mut out = Formulation::checks(self);
+        out.extend(relations::listed_with(Formulation::info(self).id));
+        out
     }
     fn restrictions(&self) -> Vec<&'static Restriction> {
         Formulation::restrictions(self)

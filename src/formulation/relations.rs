@@ -5,14 +5,20 @@
 //! the 3D approach fed with eq 211 against costa2d, is `costa2d.f_eq132_134` and
 //! `costa2d.f_eq143_144`.
 //!
-//! These checks name formulations: a relation is between named theories. They are listed
-//! with the cosine formulation's checks.
+//! It also holds the 3D approach's reduction to the classic normal-wind flutter derivatives
+//! (eq. 39) at β = θ = 0 (`flutter.classic_normal_wind`).
+//!
+//! These checks name formulations: a relation is between named theories, so this module
+//! sits above them (no theory names it; the rule is in [`crate::formulation`]). In the
+//! audit they are listed with one formulation's own checks ([`listed_with`]): the
+//! relations with the cosine formulation's, the flutter reduction with costa3d's.
 
 use super::cosine::COSINE;
 use super::costa2d::{band, COSTA2D};
 use super::costa3d::COSTA3D;
-use super::normal::{c_lnw, NORMAL};
-use super::scanlan::{from_linearisation, FlutterDerivatives};
+use super::kinematics::c_gw_jet;
+use super::normal::{c_lnw, classic_normal_wind, NORMAL};
+use super::scanlan::{from_linearisation, Convention, FlutterDerivatives};
 use super::{DynFormulation, Setting};
 use crate::check::{rel_err, Check, Erratum, ErratumKind, Measure, Measured, Run, Sample};
 use crate::error::Result;
@@ -191,7 +197,7 @@ pub static CHECKS: &[Check] = &[
         code: &[
             "formulation::costa2d::force_gw_delta",
             "formulation::cosine::CosineMapped::c_ls",
-            "formulation::costa3d::motion::motion_force_gw_eq91",
+            "formulation::kinematics::quasi_steady::motion_force_gw_eq91",
         ],
         run: Run::MeanWind(check_theta0),
     },
@@ -208,7 +214,7 @@ pub static CHECKS: &[Check] = &[
             "formulation::normal::force_gw_eq30",
             "formulation::normal::c_lnw",
             "formulation::costa2d::force_gw_delta",
-            "formulation::costa3d::motion::motion_force_gw",
+            "formulation::kinematics::quasi_steady::motion_force_gw",
             "formulation::cosine::CosineMapped::c_ls",
         ],
         run: Run::MeanWind(check_beta0),
@@ -226,3 +232,45 @@ pub static CHECKS: &[Check] = &[
         run: Run::MeanWind(check_mean_loads),
     },
 ];
+
+/// Eq. (39) of Ch. 2 at β = θ = 0: the Scanlan-convention derivatives from the AD
+/// Jacobians against the classic normal-wind quasi-steady forms.
+fn check_classic(s: &Sample) -> Result<Option<Measured>> {
+    let st = Setting {
+        wind: MeanWind::new(0.0, 0.0, s.wind.u())?,
+        section: s.section,
+        model: s.model.as_ref(),
+    };
+    let e =
+        from_linearisation(&COSTA3D.linearise(&st)?, &st).in_convention(Convention::Scanlan, 0.0);
+    let p = classic_normal_wind(&c_gw_jet(&st)?);
+    Ok(Some(Measured::printed(rel_err(&p.0, &e.0))))
+}
+
+/// The relation checks listed with costa3d's checks (after its flutter checks): the 3D
+/// approach's flutter derivatives against the normal-wind theory's at β = θ = 0.
+pub static COSTA3D_CHECKS: &[Check] = &[
+    Check {
+        id: "flutter.classic_normal_wind",
+        source: "costa2023",
+        audits: &[],
+        uses: &["39", "104", "107", "108"],
+        compares: "at β = θ = 0, the 18 AD derivatives of costa3d in the Scanlan convention vs the classic quasi-steady forms of eq 39 (Ch. 2): the 3D approach reduces to the normal-wind theory",
+        measure: Measure::Relative,
+        tolerance: TOL,
+        erratum: None,
+        code: &["formulation::normal::classic_normal_wind"],
+        run: Run::MeanWind(check_classic),
+    },
+];
+
+/// The relation checks listed with formulation `id`'s own checks in the audit (the
+/// formulation root, [`super::DynFormulation::checks`], appends them): [`CHECKS`] with the
+/// cosine rule's, [`COSTA3D_CHECKS`] with costa3d's.
+pub fn listed_with(id: &str) -> &'static [Check] {
+    match id {
+        "costa3d" => COSTA3D_CHECKS,
+        "cosine" => CHECKS,
+        _ => &[],
+    }
+}

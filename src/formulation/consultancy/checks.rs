@@ -16,7 +16,7 @@ use super::*;
 use crate::check::{
     max_err, pinned_err, rel_err, Check, Draw, Erratum, ErratumKind, Measure, Measured, Run, Sample,
 };
-use crate::formulation::{cache, second_order};
+use crate::formulation::{cache, kinematics, second_order};
 use crate::frames::{r_x, r_y, r_z, t_ls_lw};
 use num_dual::DualNum;
 use rand::Rng;
@@ -127,13 +127,16 @@ fn check_third_rotation(s: &Sample) -> Result<Option<Measured>> {
     // the same at 20 % turbulence, and vs the vector form of the rule.
     let rule = value_and_jacobian::<9>(|a| Ok(flat9(&t_g_to_w_rule(&st, &t, a)?.transpose())))?;
     let costa = value_and_jacobian::<9>(|a| {
-        let ang = costa3d::instantaneous_angles(&st, a)?;
+        let ang = kinematics::instantaneous_angles(&st, a)?;
         Ok(flat9(&(t.map(c::<D3>) * t_ls_lw(ang.beta, ang.theta))))
     })?;
     let rule_f = t_g_to_w_rule(&st, &t, &a_f)?.transpose();
-    let ang = costa3d::instantaneous_angles(&st, &a_f)?;
+    let ang = kinematics::instantaneous_angles(&st, &a_f)?;
     let costa_f = t * t_ls_lw(ang.beta, ang.theta);
-    let vector_f = t * wind_axes(&costa3d::wind_ls(&st, &a_f), &Vector3::new(0.0, 0.0, 1.0))?;
+    let vector_f = t * wind_axes(
+        &kinematics::wind_ls(&st, &a_f),
+        &Vector3::new(0.0, 0.0, 1.0),
+    )?;
     let e = max_err([
         rel_err(&rule, &costa),
         rel_err(rule_f.as_slice(), costa_f.as_slice()),
@@ -171,14 +174,14 @@ fn check_u_w(s: &Sample) -> Result<Option<Measured>> {
 
 fn check_u2(s: &Sample) -> Result<Option<Measured>> {
     let st = s.setting();
-    let exact = value_and_jacobian::<1>(|a| Ok(one(costa3d::u2_exact(&st, a))))?;
+    let exact = value_and_jacobian::<1>(|a| Ok(one(kinematics::u2_exact(&st, a))))?;
     let printed = value_and_jacobian::<1>(|a| Ok(one(u2_printed(&st, a))))?;
     Ok(Some(Measured::printed(rel_err(&printed, &exact))))
 }
 
 /// The reading's α (first) or β (second) of the wind of turbulence `a`.
 fn reading_angle<D: Real>(s: &Setting, r: Reading, a: &Vector3<D>, alpha: bool) -> Result<D> {
-    let (al, be) = r.angles(&costa3d::wind_ls(s, a), side(s.wind.beta()))?;
+    let (al, be) = r.angles(&kinematics::wind_ls(s, a), side(s.wind.beta()))?;
     Ok(if alpha { al } else { be })
 }
 
@@ -277,7 +280,7 @@ fn beta_prime_at(s: &Sample, atan: bool) -> Result<Option<Measured>> {
         let (l, lin) = beta_prime_printed(&st, a);
         Ok(one(if atan { l } else { lin } + c::<D3>(b0)))
     })?;
-    let corrected = value_and_jacobian::<1>(|a| Ok(one(costa3d::beta_linear(&st, a))))?;
+    let corrected = value_and_jacobian::<1>(|a| Ok(one(kinematics::beta_linear(&st, a))))?;
     Ok(Some(Measured {
         printed: rel_err(&printed, &exact),
         corrected: Some(max_err([
@@ -326,7 +329,7 @@ fn t_wp_w_at(s: &Sample, left: bool) -> Result<Option<Measured>> {
     } else {
         value_and_jacobian::<9>(|a| Ok(flat9(&t_wp_w_printed_linear(&st, a))))?
     };
-    let corrected = value_and_jacobian::<9>(|a| Ok(flat9(&costa3d::t_gw_lw_linear(&st, a))))?;
+    let corrected = value_and_jacobian::<9>(|a| Ok(flat9(&kinematics::t_gw_lw_linear(&st, a))))?;
     Ok(Some(Measured {
         printed: rel_err(&printed, &exact),
         corrected: Some(max_err([
@@ -440,7 +443,7 @@ fn check_invariance<const R: usize>(s: &Sample) -> Result<Option<Measured>> {
     // 20 % turbulence may turn the wind close to (or across) the plane normal to the girder,
     // where this reading is ill-conditioned (or undefined): the same |cos β| criterion as
     // for the mean wind then leaves the Jacobians only.
-    let u = costa3d::wind_ls(&st, &a);
+    let u = kinematics::wind_ls(&st, &a);
     if (u[1] * side(s.wind.beta())) < VARIANT_MIN_COS_BETA * u.xy().norm() {
         return Ok(Some(Measured::printed(jac_err)));
     }

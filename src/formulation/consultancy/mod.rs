@@ -39,7 +39,7 @@ pub mod table;
 
 pub use readings::Reading;
 
-use super::costa3d::{self, motion};
+use super::kinematics::{relative_wind_lsd, rotation_ls, t_lsd_ls, wind_ls, Rotation};
 use super::{
     ActiveInputs, CoefficientInput, Equations, Form, Formulation, Info, Motion, SelfExcited,
     Setting,
@@ -160,12 +160,7 @@ pub fn force_gw_turbulence<D: Real>(
     reading: Reading,
     a: &Vector3<D>,
 ) -> Result<Vector6<D>> {
-    force_from_wind(
-        s,
-        reading,
-        &costa3d::wind_ls(s, a),
-        &s.wind.t_gw_ls().map(c::<D>),
-    )
+    force_from_wind(s, reading, &wind_ls(s, a), &s.wind.t_gw_ls().map(c::<D>))
 }
 
 /// S2.3.1-1 with structural motion: the *relative* wind
@@ -179,9 +174,9 @@ pub fn force_gw_motion<D: Real>(
     reading: Reading,
     m: &Motion<D>,
 ) -> Result<Vector6<D>> {
-    let rot = motion::Rotation::Vector;
-    let u_lsd = motion::relative_wind_lsd(s, m, rot);
-    let t_ls_lsd = motion::t_lsd_ls(&motion::rotation_ls(s, m), rot).transpose();
+    let rot = Rotation::Vector;
+    let u_lsd = relative_wind_lsd(s, m, rot);
+    let t_ls_lsd = t_lsd_ls(&rotation_ls(s, m), rot).transpose();
     let t_gw_lsd = s.wind.t_gw_ls().map(c::<D>) * t_ls_lsd;
     force_from_wind(s, reading, &u_lsd, &t_gw_lsd)
 }
@@ -283,7 +278,7 @@ pub fn t_wp_w_printed_linear<D: Real>(s: &Setting, a: &Vector3<D>) -> Matrix3<D>
 /// third-rotation rule, $`T_{WW'} = T_{GwW}^T\,T_{GwLs}\,T_{LsW'}`$. To first order it is Costa's
 /// eq (82), roll included.
 pub fn t_wp_w_exact<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Matrix3<D>> {
-    let t_ls_wp = frames::wind_axes(&costa3d::wind_ls(s, a), &deck_normal())?;
+    let t_ls_wp = frames::wind_axes(&wind_ls(s, a), &deck_normal())?;
     let t_w_ls = (s.wind.t_gw_ls().transpose() * t_gw_w(&s.wind)).transpose();
     Ok(t_w_ls.map(c::<D>) * t_ls_wp)
 }
@@ -291,7 +286,7 @@ pub fn t_wp_w_exact<D: Real>(s: &Setting, a: &Vector3<D>) -> Result<Matrix3<D>> 
 /// The W′ components of S2.3.1-1 under the turbulence `a` (not rotated):
 /// $`\tfrac12\rho\lvert\tilde U\rvert^2\,[\vec C_F; \vec C_M](\alpha(a), \beta(a))`$.
 pub fn f_wp_exact<D: Real>(s: &Setting, reading: Reading, a: &Vector3<D>) -> Result<Vector6<D>> {
-    let u = costa3d::wind_ls(s, a);
+    let u = wind_ls(s, a);
     let (alpha, beta) = reading.angles(&u, side(s.wind.beta()))?;
     Ok(c_fm(s, reading, alpha, beta)? * (u.dot(&u) * (0.5 * s.section.rho())))
 }

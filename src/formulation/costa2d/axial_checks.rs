@@ -3,9 +3,8 @@
 use super::axial::*;
 use super::*;
 use crate::check::{rel_err, Check, Erratum, ErratumKind, Measure, Measured, Run, Sample};
-use crate::formulation::at_rest::{self, linearise, D6};
-use crate::formulation::costa3d::motion_checks::finite_motion;
-use crate::formulation::costa3d::{self, motion as m3};
+use crate::formulation::at_rest::{self, finite_motion, linearise, D6};
+use crate::formulation::kinematics;
 use crate::formulation::{second_order, DynFormulation};
 use crate::setting::Section;
 
@@ -44,10 +43,10 @@ fn check_f_axial(s: &Sample) -> Result<Option<Measured>> {
         .chain((block6(&st.wind.t_gw_ls()) * mean_axial_ls(&st, cx)).iter())
         .copied()
         .collect();
-    let e: Vec<f64> = m3::motion_force_gw(&s3, &m)?
+    let e: Vec<f64> = kinematics::motion_force_gw(&s3, &m)?
         .iter()
-        .chain(m3::motion_force_gw(&s3, &a)?.iter())
-        .chain(costa3d::mean_force_gw(&s3)?.iter())
+        .chain(kinematics::motion_force_gw(&s3, &a)?.iter())
+        .chain(kinematics::mean_force_gw(&s3)?.iter())
         .copied()
         .collect();
     Ok(Some(Measured::printed(rel_err(&p, &e))))
@@ -69,7 +68,7 @@ pub fn axial_forces_at_90(model: &dyn DynModel) -> Result<[[f64; 3]; 2]> {
             section: Section::default(),
             model,
         };
-        let f3 = costa3d::mean_force_gw(&st)?;
+        let f3 = kinematics::mean_force_gw(&st)?;
         let f3x = (st.wind.t_ls_gw() * Vector3::new(f3[0], f3[1], f3[2]))[0];
         out[k] = [
             f3x,
@@ -113,7 +112,7 @@ fn check_uxux(s: &Sample) -> Result<Option<Measured>> {
     // Eq. (160) at a finite turbulence.
     let a = s.direction * (0.2 * s.wind.u());
     p.extend(a_ls_eq160(&st, &a).iter());
-    e.extend((costa3d::wind_ls(&st, &a) - mean_u_ls(&st)).iter());
+    e.extend((kinematics::wind_ls(&st, &a) - mean_u_ls(&st)).iter());
     Ok(Some(Measured::printed(rel_err(&p, &e))))
 }
 

@@ -7,9 +7,8 @@
 
 use super::*;
 use crate::check::{max_err, rel_err, Check, Erratum, ErratumKind, Measure, Measured, Run, Sample};
-use crate::formulation::at_rest::{self, value_and_jacobians, D6};
-use crate::formulation::costa3d::motion_checks::finite_motion;
-use crate::formulation::costa3d::{self, motion as m3};
+use crate::formulation::at_rest::{self, finite_motion, value_and_jacobians, D6};
+use crate::formulation::kinematics;
 use crate::formulation::{second_order, DynFormulation};
 use crate::frames::normal_plane::{theta_yz_arcsin, theta_yz_printed, u_yz_ratio_printed};
 use crate::frames::{angles_from_wind, t_gw_ls};
@@ -94,7 +93,7 @@ fn check_projection(s: &Sample) -> Result<Option<Measured>> {
     e.extend(em);
     // Instantaneous (eqs 120–121) and relative (eqs 122–123).
     let a = finite_turbulence(s);
-    let ui = costa3d::wind_ls(&st, &a);
+    let ui = kinematics::wind_ls(&st, &a);
     let (pi, ei) = projection_lists(&ui)?;
     let (ur, _) = relative_wind_rotated(&st, &finite_motion(s, 1.0));
     let (pr, er) = projection_lists(&ur)?;
@@ -119,7 +118,7 @@ fn check_frames(s: &Sample) -> Result<Option<Measured>> {
     let u = st.wind.u();
     let winds = [
         st.wind.t_ls_gw() * Vector3::new(u, 0.0, 0.0),
-        costa3d::wind_ls(&st, &finite_turbulence(s)),
+        kinematics::wind_ls(&st, &finite_turbulence(s)),
         relative_wind_rotated(&st, &finite_motion(s, 1.0)).0,
     ];
     let mut p = Vec::new();
@@ -178,8 +177,8 @@ fn check_f_eq132_134(s: &Sample) -> Result<Option<Measured>> {
     let mean = t * mean_force_lnw(&st)?;
     let f132 = t * force_lnw_eq133(&st, &a)? - mean;
     let fls = force_gw_ls_form(&st, &Motion::turbulence(a))? - mean;
-    let mean3 = costa3d::mean_force_gw(&s3)?;
-    let f3 = costa3d::aero_force_gw_eq73(&s3, &a)? - mean3;
+    let mean3 = kinematics::mean_force_gw(&s3)?;
+    let f3 = kinematics::aero_force_gw_eq73(&s3, &a)? - mean3;
     let p: Vec<f64> = f132
         .iter()
         .chain(fls.iter())
@@ -204,7 +203,7 @@ fn check_f_eq143_144(s: &Sample) -> Result<Option<Measured>> {
     let m = finite_motion(s, 1.0);
     let f132 = force_gw_eq132(&st, &m)?;
     let f = COSTA2D.force(&st, &m)?;
-    let f3 = m3::motion_force_gw(&s3, &m)?;
+    let f3 = kinematics::motion_force_gw(&s3, &m)?;
     let p: Vec<f64> = f132.iter().chain(f.iter()).copied().collect();
     let e: Vec<f64> = f3.iter().chain(f3.iter()).copied().collect();
     Ok(measured(&p, &e))
@@ -292,7 +291,8 @@ fn check_relative_eq145(s: &Sample) -> Result<Option<Measured>> {
     let p0 = mean_plane(&st)?;
     let p = value_and_jacobians::<3>(|m| Ok(lnw_inputs(&p0, m).0))?;
     let e = value_and_jacobians::<3>(|m| {
-        let w = m3::relative_wind_gw(&st, m) - Vector3::new(c::<D6>(st.wind.u()), c(0.0), c(0.0));
+        let w = kinematics::relative_wind_gw(&st, m)
+            - Vector3::new(c::<D6>(st.wind.u()), c(0.0), c(0.0));
         Ok(apply(&p0.t_lnw_gw, &w))
     })?;
     Ok(measured(&p, &e))

@@ -44,7 +44,7 @@ pub mod axial_checks;
 pub mod band;
 pub mod checks;
 
-use super::costa3d::motion::{relative_wind_gw, rotation_vector_matrix};
+use super::kinematics::{relative_wind_gw, rotation_vector_matrix};
 use super::{
     ActiveInputs, CoefficientInput, Equations, Flag, FlutterDerivatives, Form, Formulation, Info,
     Motion, SelfExcited, Setting,

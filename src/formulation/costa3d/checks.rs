@@ -5,10 +5,13 @@
 
 use super::*;
 use crate::check::{rel_err, Check, Measure, Measured, Run, Sample};
-use crate::coefficients::{c_gw, ls_derivatives_eq86_87};
+use crate::coefficients::{c_gw, ls_derivatives_eq86_87, Jet};
 use crate::error::Result;
+use crate::formulation::kinematics::{
+    aero_force_gw_eq74, t_gw_lw_exact, t_gw_lw_linear, u2_exact, u2_linear,
+};
 use crate::formulation::second_order;
-use nalgebra::{SMatrix, SVector, Vector2};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector2};
 
 const TOL: f64 = 1e-10;
 
@@ -158,7 +161,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::beta_linear", "formulation::costa3d::instantaneous_angles"],
+        code: &["formulation::kinematics::wind::beta_linear", "formulation::kinematics::wind::instantaneous_angles"],
         run: Run::MeanWind(check_beta),
     },
     Check {
@@ -170,7 +173,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::theta_linear", "formulation::costa3d::instantaneous_angles"],
+        code: &["formulation::kinematics::wind::theta_linear", "formulation::kinematics::wind::instantaneous_angles"],
         run: Run::MeanWind(check_theta),
     },
     Check {
@@ -182,7 +185,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::t_gw_lw_linear", "formulation::costa3d::t_gw_lw_exact"],
+        code: &["formulation::kinematics::wind::t_gw_lw_linear", "formulation::kinematics::wind::t_gw_lw_exact"],
         run: Run::MeanWind(check_t_gw_lw),
     },
     Check {
@@ -194,7 +197,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::u2_linear", "formulation::costa3d::u2_exact"],
+        code: &["formulation::kinematics::wind::u2_linear", "formulation::kinematics::wind::u2_exact"],
         run: Run::MeanWind(check_u2),
     },
     Check {
@@ -242,7 +245,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::aero_force_gw_eq73", "formulation::costa3d::aero_force_gw_eq74"],
+        code: &["formulation::kinematics::quasi_steady::aero_force_gw_eq73", "formulation::kinematics::quasi_steady::aero_force_gw_eq74"],
         run: Run::MeanWind(check_eq73_74),
     },
     Check {

@@ -1,20 +1,18 @@
-//! Audit checks of Costa's closed-form flutter derivatives (eqs 104–117), and the 3D
-//! approach's reduction to the classic normal-wind forms (eq. 39) at β = θ = 0 (eq. 39 itself
-//! is audited against the normal-wind formulation, `normal.flutter_eq39`).
+//! Audit checks of Costa's closed-form flutter derivatives (eqs 104–117). The 3D approach's
+//! reduction to the classic normal-wind forms (eq. 39) at β = θ = 0, a relation between two
+//! theories, is with the relation checks (`flutter.classic_normal_wind`,
+//! [`crate::formulation::relations`]); eq. 39 itself is audited against the normal-wind
+//! formulation, `normal.flutter_eq39`.
 //!
 //! A derivative's error is $`|X_{printed} - X_{AD}| / \lVert X_{AD}\rVert`$, relative to the norm of
 //! all 18 AD derivatives at the sample (a single derivative can pass through zero).
 
 use super::flutter::derivatives_closed_form;
-use super::{c_gw_jet, COSTA3D};
-use crate::check::{rel_err, Check, Measure, Measured, Run, Sample};
+use super::COSTA3D;
+use crate::check::{Check, Measure, Measured, Run, Sample};
 use crate::error::Result;
 use crate::formulation::cache;
-use crate::formulation::normal::classic_normal_wind;
-use crate::formulation::scanlan::{from_linearisation, Convention, FlutterDerivatives};
-use crate::formulation::DynFormulation;
-use crate::frames::MeanWind;
-use crate::setting::Setting;
+use crate::formulation::scanlan::{from_linearisation, FlutterDerivatives};
 use std::sync::Arc;
 
 /// The sample's 18 derivatives by AD of the non-linear force, computed once.
@@ -88,20 +86,6 @@ fn check_zero(s: &Sample) -> Result<Option<Measured>> {
     Ok(Some(Measured::printed(zeros / scale)))
 }
 
-/// Eq. (39) of Ch. 2 at β = θ = 0: the Scanlan-convention derivatives from the AD
-/// Jacobians against the classic normal-wind quasi-steady forms.
-fn check_classic(s: &Sample) -> Result<Option<Measured>> {
-    let st = Setting {
-        wind: MeanWind::new(0.0, 0.0, s.wind.u())?,
-        section: s.section,
-        model: s.model.as_ref(),
-    };
-    let e =
-        from_linearisation(&COSTA3D.linearise(&st)?, &st).in_convention(Convention::Scanlan, 0.0);
-    let p = classic_normal_wind(&c_gw_jet(&st)?);
-    Ok(Some(Measured::printed(rel_err(&p.0, &e.0))))
-}
-
 macro_rules! derivative_check {
     ($id:literal, $eq:literal, $name:literal, $run:ident) => {
         Check {
@@ -117,7 +101,7 @@ macro_rules! derivative_check {
             measure: Measure::Relative,
             tolerance: TOL,
             erratum: None,
-            code: &["formulation::costa3d::flutter::closed_form_from_jet", "flutter::derivatives::derivatives_jacobian"],
+            code: &["formulation::kinematics::flutter::closed_form_from_jet", "flutter::derivatives::derivatives_jacobian"],
             run: Run::MeanWind($run),
         }
     };
@@ -145,17 +129,5 @@ pub static CHECKS: &[Check] = &[
         erratum: None,
         code: &["flutter::derivatives::derivatives_jacobian"],
         run: Run::MeanWind(check_zero),
-    },
-    Check {
-        id: "flutter.classic_normal_wind",
-        source: "costa2023",
-        audits: &[],
-        uses: &["39", "104", "107", "108"],
-        compares: "at β = θ = 0, the 18 AD derivatives of costa3d in the Scanlan convention vs the classic quasi-steady forms of eq 39 (Ch. 2): the 3D approach reduces to the normal-wind theory",
-        measure: Measure::Relative,
-        tolerance: TOL,
-        erratum: None,
-        code: &["formulation::normal::classic_normal_wind"],
-        run: Run::MeanWind(check_classic),
     },
 ];

@@ -10,7 +10,12 @@ use super::a_b_gw_jacobian;
 use super::motion::*;
 use crate::check::{rel_err, Check, Measure, Measured, Run, Sample};
 use crate::error::Result;
-use crate::formulation::second_order;
+use crate::formulation::kinematics::{
+    beta_tt_linear, motion_force_gw, motion_force_gw_eq91, motion_force_gw_lsd, relative_angles,
+    t_gw_lwd_exact, t_gw_lwd_linear, t_lsd_ls, t_lsd_ls_eq67, t_lsd_ls_eq68, theta_tt_linear,
+    u2_tt_exact, u2_tt_linear, Rotation,
+};
+use crate::formulation::{at_rest::finite_motion, second_order};
 use crate::scalar::{c, jacobian, Real};
 use nalgebra::{Matrix3, SVector, Vector3, Vector6};
 use num_dual::DualSVec64;
@@ -139,20 +144,6 @@ fn check_eq68() -> Result<Measured> {
     Ok(Measured::printed(rel_err(&p, &e)))
 }
 
-/// A finite motion for the finite-amplitude checks: 10 % relative turbulence and
-/// velocity, 0.05 rad of rotation and 1 m of translation, along the sample's direction,
-/// times `eps`.
-pub fn finite_motion(s: &Sample, eps: f64) -> Motion<f64> {
-    let d = s.direction;
-    let u = s.wind.u();
-    let e = Vector3::new(d[1], d[2], d[0]);
-    Motion {
-        a: d * (0.1 * u * eps),
-        delta: Vector6::new(d[2], d[0], d[1], 0.05 * e[0], 0.05 * e[1], 0.05 * e[2]) * eps,
-        delta_dot: Vector6::new(e[0], e[1], e[2], d[0], d[1], d[2]) * (0.1 * u * eps),
-    }
-}
-
 fn check_eq91_forms(s: &Sample) -> Result<Option<Measured>> {
     if s.near_seam(0.3 / s.wind.theta().cos()) {
         return Ok(None);
@@ -221,7 +212,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::t_lsd_ls_eq67", "formulation::costa3d::motion::rotation_vector_matrix"],
+        code: &["formulation::kinematics::rotation::t_lsd_ls_eq67", "formulation::kinematics::rotation::rotation_vector_matrix"],
         run: Run::Once(check_eq67),
     },
     Check {
@@ -233,7 +224,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::t_lsd_ls_eq68"],
+        code: &["formulation::kinematics::rotation::t_lsd_ls_eq68"],
         run: Run::Once(check_eq68),
     },
     Check {
@@ -245,7 +236,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::beta_tt_linear", "formulation::costa3d::motion::relative_angles"],
+        code: &["formulation::kinematics::relative::beta_tt_linear", "formulation::kinematics::relative::relative_angles"],
         run: Run::MeanWind(check_beta),
     },
     Check {
@@ -257,7 +248,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::theta_tt_linear", "formulation::costa3d::motion::relative_angles"],
+        code: &["formulation::kinematics::relative::theta_tt_linear", "formulation::kinematics::relative::relative_angles"],
         run: Run::MeanWind(check_theta),
     },
     Check {
@@ -269,7 +260,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::t_gw_lwd_linear", "formulation::costa3d::motion::t_gw_lwd_exact"],
+        code: &["formulation::kinematics::relative::t_gw_lwd_linear", "formulation::kinematics::relative::t_gw_lwd_exact"],
         run: Run::MeanWind(check_t_gw_lw),
     },
     Check {
@@ -281,7 +272,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::u2_tt_linear", "formulation::costa3d::motion::u2_tt_exact"],
+        code: &["formulation::kinematics::relative::u2_tt_linear", "formulation::kinematics::relative::u2_tt_exact"],
         run: Run::MeanWind(check_u2),
     },
     Check {
@@ -293,7 +284,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::costa3d::motion::motion_force_gw_eq91", "formulation::costa3d::motion::motion_force_gw_lsd", "formulation::costa3d::motion::motion_force_gw"],
+        code: &["formulation::kinematics::quasi_steady::motion_force_gw_eq91", "formulation::kinematics::quasi_steady::motion_force_gw_lsd", "formulation::kinematics::quasi_steady::motion_force_gw"],
         run: Run::MeanWind(check_eq91_forms),
     },
     Check {

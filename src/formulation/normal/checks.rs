@@ -10,8 +10,8 @@ use super::*;
 use crate::check::{max_err, rel_err, Check, Measure, Measured, Run, Sample};
 use crate::coefficients::{c_ls, CoefficientModel};
 use crate::formulation::at_rest::{self, value_and_jacobians, D6};
-use crate::formulation::costa3d::motion::{
-    self as m3, relative_angles, relative_wind_lsd, t_gw_lwd_exact, u2_tt_exact, Rotation,
+use crate::formulation::kinematics::{
+    self, relative_angles, relative_wind_lsd, t_gw_lwd_exact, u2_tt_exact, Rotation,
 };
 use crate::formulation::{scanlan, second_order, DynFormulation};
 use crate::frames::{r_y, r_z, MeanWind};
@@ -193,7 +193,7 @@ fn check_u2_eq18(s: &Sample) -> Result<Option<Measured>> {
         })?;
         let e = at_rest::value_and_jacobians::<2>(|m| {
             let m = restrict(m);
-            let x = crate::formulation::costa3d::u2_exact(st, &m.a);
+            let x = kinematics::u2_exact(st, &m.a);
             Ok(SVector::<D6, 2>::new(x, x))
         })?;
         Ok((p, e))
@@ -283,7 +283,7 @@ fn check_relative_eq23_25(s: &Sample) -> Result<Option<Measured>> {
         })?;
         let e = value_and_jacobians::<4>(|m| {
             let m = restrict(m);
-            let w = m3::relative_wind_gw(st, &m);
+            let w = kinematics::relative_wind_gw(st, &m);
             Ok(SVector::<D6, 4>::new(w[0], w[1], w[2], u2_tt_exact(st, &m)))
         })?;
         Ok((p, e))
@@ -398,14 +398,14 @@ fn check_eq30_vs_3d(s: &Sample) -> Result<Option<Measured>> {
             model: &masked,
             ..*st
         };
-        let mean3 = crate::formulation::costa3d::mean_force_gw(&s3)?;
+        let mean3 = kinematics::mean_force_gw(&s3)?;
         let mean = mean_force(st)?;
         let f30 = force_gw_eq30(st, &fm)? - mean;
-        let f3 = m3::motion_force_gw(&s3, &fm)? - mean3;
+        let f3 = kinematics::motion_force_gw(&s3, &fm)? - mean3;
         // Eq. (13) (turbulence alone), rotated to Lnw.
         let t = block6(&t_ls_lnw::<f64>(bn, st.wind.theta()).transpose());
         let f13 = t * force_ls_eq13(st, &ft.a)? - mean;
-        let f3t = m3::motion_force_gw(&s3, &ft)? - mean3;
+        let f3t = kinematics::motion_force_gw(&s3, &ft)? - mean3;
         let p: Vec<f64> = f30
             .iter()
             .chain(f13.iter())

@@ -22,10 +22,10 @@ use super::*;
 use crate::check::{
     max_err, rel_err, Check, Draw, Erratum, ErratumKind, Measure, Measured, Run, Sample,
 };
-use crate::formulation::costa3d::motion::{
-    a_delta_gw_printed as eq101, beta_tt_linear, relative_angles,
+use crate::formulation::kinematics::{
+    a_b_gw_from_jet, a_delta_gw_from_jet, aero_force_gw_eq73, aero_force_gw_eq74, beta_tt_linear,
+    c_gw_jet, closed_form_from_jet, relative_angles,
 };
-use crate::formulation::costa3d::{self, COSTA3D};
 use crate::formulation::scanlan::{from_linearisation, scanlan_matrices};
 use crate::formulation::{cache, second_order, DynFormulation, Linearisation};
 use crate::frames::MeanWind;
@@ -237,7 +237,7 @@ fn check_identity(s: &Sample) -> Result<Option<Measured>> {
     let st = s.setting();
     let a = s.direction * (0.1 * s.wind.u());
     let zhu = aero_force_gw(&st, &zhu_axes(&s.wind), &a)?;
-    let costa = costa3d::aero_force_gw_eq74(&st, &a)?;
+    let costa = aero_force_gw_eq74(&st, &a)?;
     Ok(Some(Measured::printed(rel_err(
         zhu.as_slice(),
         costa.as_slice(),
@@ -279,11 +279,21 @@ fn check_eq8_mq(s: &Sample) -> Result<Option<Measured>> {
     }))
 }
 
+/// $`A_{b,Gw}`$ of the kernel's exact force at rest (eq. 73), by forward-mode AD: the
+/// Jacobian costa3d's turbulence force has.
+fn exact_a_b_gw(st: &Setting) -> Result<nalgebra::Matrix6x3<f64>> {
+    let (_, j) = crate::scalar::jacobian::<3, 6, _>(
+        |a: SVector<num_dual::DualSVec64<3>, 3>| aero_force_gw_eq73(st, &a),
+        &SVector::<f64, 3>::zeros(),
+    )?;
+    Ok(j)
+}
+
 fn check_claim_a(s: &Sample) -> Result<Option<Measured>> {
     let st = s.setting();
     let zhu = a_b_gw_eq8(&st)?;
-    let printed90 = costa3d::a_b_gw_printed(&st)?;
-    let ad = cache::a_b_gw(&COSTA3D, s)?;
+    let printed90 = a_b_gw_from_jet(&st, &c_gw_jet(&st)?);
+    let ad = exact_a_b_gw(&st)?;
     Ok(Some(Measured::printed(max_err([
         rel_err(zhu.as_slice(), printed90.as_slice()),
         rel_err(zhu.as_slice(), ad.as_slice()),
@@ -383,7 +393,10 @@ fn check_a_delta(s: &Sample) -> Result<Option<Measured>> {
     let st = s.setting();
     Ok(Some(Measured {
         printed: a_delta_gw_error(s, &a_delta_gw_reconstructed(&st)?)?,
-        corrected: Some(a_delta_gw_error(s, &eq101(&st)?)?),
+        corrected: Some(a_delta_gw_error(
+            s,
+            &a_delta_gw_from_jet(&st, &c_gw_jet(&st)?),
+        )?),
     }))
 }
 
@@ -414,7 +427,8 @@ fn check_a_deltadot(s: &Sample) -> Result<Option<Measured>> {
 
 fn check_p3_h3_a3(s: &Sample) -> Result<Option<Measured>> {
     let zhu = printed_derivatives(s, P5Variant::Printed)?;
-    let costa = costa3d::flutter::derivatives_closed_form(&s.setting())?;
+    let st = s.setting();
+    let costa = closed_form_from_jet(st.wind.beta(), st.wind.theta(), &c_gw_jet(&st)?);
     Ok(Some(Measured {
         printed: derivatives_error(s, &zhu, &P3_H3_A3)?,
         corrected: Some(derivatives_error(s, &costa, &P3_H3_A3)?),
@@ -431,7 +445,7 @@ pub fn claim_b_theta0_errors(s: &Sample) -> Result<(f64, f64)> {
     };
     let e = from_linearisation(&ZHU.linearise(&st)?, &st);
     let zhu = derivatives_printed(&st, P5Variant::Printed)?;
-    let gw = costa3d::c_gw_jet(&st)?;
+    let gw = c_gw_jet(&st)?;
     let expected = expected_stiffness_difference(st.wind.beta(), 0.0, &gw);
     let mut claimed = 0.0;
     let mut corrected = 0.0;
@@ -455,7 +469,7 @@ fn check_claim_b_theta0(s: &Sample) -> Result<Option<Measured>> {
 
 fn check_claim_b_difference(s: &Sample) -> Result<Option<Measured>> {
     let zhu = printed_derivatives(s, P5Variant::Printed)?;
-    let gw = costa3d::c_gw_jet(&s.setting())?;
+    let gw = c_gw_jet(&s.setting())?;
     let expected = expected_stiffness_difference(s.wind.beta(), s.wind.theta(), &gw);
     Ok(Some(Measured::printed(difference_error(
         s, &zhu, &expected, &STIFFNESS,
@@ -490,7 +504,7 @@ pub fn p5_typo_error(s: &Sample, expected: f64) -> Result<f64> {
 }
 
 fn check_claim_c(s: &Sample) -> Result<Option<Measured>> {
-    let gw = costa3d::c_gw_jet(&s.setting())?;
+    let gw = c_gw_jet(&s.setting())?;
     let expected = p5_typo_effect(s.wind.beta(), s.wind.theta(), &gw);
     Ok(Some(Measured::printed(p5_typo_error(s, expected)?)))
 }
@@ -724,7 +738,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL_IDENTITY,
         erratum: None,
-        code: &["formulation::zhu::aero_force_gw", "formulation::costa3d::aero_force_gw_eq74"],
+        code: &["formulation::zhu::aero_force_gw", "formulation::kinematics::quasi_steady::aero_force_gw_eq74"],
         run: Run::MeanWind(check_identity),
     },
     Check {
@@ -736,7 +750,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: None,
-        code: &["formulation::zhu::a_b_gw_eq8", "formulation::costa3d::a_b_gw_printed"],
+        code: &["formulation::zhu::a_b_gw_eq8", "formulation::kinematics::linear::a_b_gw_from_jet"],
         run: Run::MeanWind(check_claim_a),
     },
     Check {
@@ -760,7 +774,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: Some(&ZHU2002_BETA_TT),
-        code: &["formulation::zhu::motion::beta_tt_reconstructed", "formulation::costa3d::motion::beta_tt_linear"],
+        code: &["formulation::zhu::motion::beta_tt_reconstructed", "formulation::kinematics::relative::beta_tt_linear"],
         run: Run::MeanWind(check_beta_tt),
     },
     Check {
@@ -772,7 +786,7 @@ pub static CHECKS: &[Check] = &[
         measure: Measure::Relative,
         tolerance: TOL,
         erratum: Some(&ZHU2002_STIFFNESS),
-        code: &["formulation::zhu::motion::a_delta_gw_reconstructed", "formulation::costa3d::motion::a_delta_gw_printed"],
+        code: &["formulation::zhu::motion::a_delta_gw_reconstructed", "formulation::kinematics::linear::a_delta_gw_from_jet"],
         run: Run::MeanWind(check_a_delta),
     },
     Check {

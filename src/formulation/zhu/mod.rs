@@ -37,7 +37,7 @@ pub mod checks;
 pub mod flutter;
 pub mod motion;
 
-use super::costa3d::motion::{motion_force_gw_eq91, Rotation};
+use super::kinematics::{motion_force_gw_eq91, Rotation};
 use super::{
     ActiveInputs, CoefficientInput, Equations, FlutterDerivatives, Form, Formulation, Info, Motion,
     SelfExcited, Setting,

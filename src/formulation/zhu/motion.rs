@@ -20,12 +20,12 @@
 //!   by $`\bar A_{se}`$).
 //!
 //! The exact reference is the present theory's non-linear relative-wind force
-//! ([`crate::formulation::costa3d::motion`]).
+//! ([`crate::formulation::kinematics::quasi_steady`]).
 
 use super::{a_b_lwbar_eq8, gw_jet_from_zhu, p6, zhu_jet};
 use crate::coefficients::Jet;
 use crate::error::Result;
-use crate::formulation::costa3d::motion::rotation_ls;
+use crate::formulation::kinematics::rotation_ls;
 use crate::scalar::{c, Real};
 use crate::setting::{Motion, Setting};
 use nalgebra::{Matrix6, Vector6};
