@@ -9,7 +9,7 @@ use std::process::Command;
 use std::sync::OnceLock;
 
 use skewwind::bridge::cli::{modes_report, ModesReport, FLAG_MAC, FLAG_REL_ERROR};
-use skewwind::bridge::properties::PROPERTIES_JSON;
+use skewwind::bridge::model_file::PROPERTIES_JSON;
 use skewwind::bridge::*;
 
 fn root() -> &'static Path {

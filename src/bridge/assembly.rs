@@ -211,13 +211,6 @@ pub fn added_mass_unit_blocks(geometry: &Geometry, dof: usize) -> Vec<(usize, Ma
 }
 
 impl BridgeModel {
-    /// The thesis model, from the shipped model file `data/bridge/bjornafjord.json`
-    /// (Table 4 geometry, Tables 2–3, calibrated added mass), eliminated supports, zero
-    /// axial force.
-    pub fn thesis() -> Result<Self, BridgeError> {
-        super::model_file::BridgeModelFile::bjornafjord()?.build(ModelOptions::default())
-    }
-
     /// Generate the geometry and assemble $`K`$ and $`M`$.
     pub fn build(
         params: &GeometryParams,

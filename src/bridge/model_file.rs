@@ -33,6 +33,27 @@ pub const BJORNAFJORD_JSON: &str = include_str!("../../data/bridge/bjornafjord.j
 /// The name under which the embedded model reports errors.
 pub const BJORNAFJORD_LABEL: &str = "<embedded> data/bridge/bjornafjord.json";
 
+/// The thesis' properties, embedded at compile time: the shipped model file (the former
+/// `properties.json` with the geometry, hydrodynamics and reference added; its property
+/// objects still deserialise as [`BridgeProperties`]).
+pub const PROPERTIES_JSON: &str = BJORNAFJORD_JSON;
+
+impl BridgeProperties {
+    /// The thesis' properties (Tables 2–3 and the notes), from the shipped model file.
+    pub fn thesis() -> Result<Self, BridgeError> {
+        Ok(BridgeModelFile::bjornafjord()?.properties)
+    }
+}
+
+impl BridgeModel {
+    /// The thesis model, from the shipped model file `data/bridge/bjornafjord.json`
+    /// (Table 4 geometry, Tables 2–3, calibrated added mass), eliminated supports, zero
+    /// axial force.
+    pub fn thesis() -> Result<Self, BridgeError> {
+        BridgeModelFile::bjornafjord()?.build(ModelOptions::default())
+    }
+}
+
 /// The `schema` value every model file carries.
 pub const SCHEMA: &str = "skewwind-bridge-model";
 

@@ -7,11 +7,6 @@ use serde::{Deserialize, Serialize};
 use super::element::BeamSection;
 use super::error::BridgeError;
 
-/// The thesis' properties, embedded at compile time: the shipped model file (the former
-/// `properties.json` with the geometry, hydrodynamics and reference added; its property
-/// objects still deserialise as [`BridgeProperties`]).
-pub const PROPERTIES_JSON: &str = super::model_file::BJORNAFJORD_JSON;
-
 /// Steel (Table 2).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Steel {
@@ -125,11 +120,6 @@ pub struct BridgeProperties {
 }
 
 impl BridgeProperties {
-    /// The thesis' properties (Tables 2–3 and the notes).
-    pub fn thesis() -> Result<Self, BridgeError> {
-        Ok(super::model_file::BridgeModelFile::bjornafjord()?.properties)
-    }
-
     /// Parse a property file.
     pub fn from_json_str(text: &str, path: &str) -> Result<Self, BridgeError> {
         let p: Self = serde_json::from_str(text).map_err(|source| BridgeError::Json {

@@ -30,7 +30,8 @@
 //! read from a version-2 file has no domain; `skewwind fit` writes version 3.
 
 use super::domain::{Chart, Domain};
-use super::polynomial::{eq214, Term};
+use super::polynomial::eq214;
+use super::term::Term;
 use super::{schema, symmetry, CoefficientModel, COMPONENTS};
 use crate::error::{Error, Result};
 use crate::frames::normal_plane;

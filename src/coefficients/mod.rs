@@ -34,6 +34,7 @@ pub mod fitted;
 pub mod polynomial;
 pub mod schema;
 pub mod symmetry;
+pub mod term;
 pub mod trig;
 
 use crate::error::{Error, Result};

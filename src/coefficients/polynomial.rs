@@ -20,6 +20,7 @@
 //! component, a non-integer or negative power, or a non-finite coefficient are errors
 //! that name the problem.
 
+use super::term::Term;
 use super::{schema, CoefficientModel};
 use crate::error::{Error, Result};
 use crate::scalar::{c, Real};
@@ -31,17 +32,6 @@ pub const EXAMPLE_JSON: &str = include_str!("../../data/coefficients/example.jso
 /// The shipped `example-deck` file: a closed-box deck realistic under skewwind's
 /// normalisation (B for forces, B² for moments; `data/coefficients/README.md`).
 pub const EXAMPLE_DECK_JSON: &str = include_str!("../../data/coefficients/example-deck.json");
-
-/// One term $`c\,\beta^i\theta^j`$.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Term {
-    /// Power of β.
-    pub i: u32,
-    /// Power of θ.
-    pub j: u32,
-    /// Coefficient.
-    pub c: f64,
-}
 
 /// Six bivariate polynomials in (β, θ), one per component of $`C_{Ls}`$.
 #[derive(Clone, Debug, PartialEq)]

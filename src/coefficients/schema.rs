@@ -15,7 +15,7 @@
 //! [`super::fitted::FittedModel`]'s (3 adds the model's `name` and its data `domain`,
 //! [`super::domain`]).
 
-use super::polynomial::Term;
+use super::term::Term;
 use super::COMPONENTS;
 use crate::error::{Error, Result};
 use serde_json::{Map, Value};

@@ -11,8 +11,9 @@
 use super::angles;
 use super::fit::{self, TABLE20_MAP};
 use crate::check::{rel_err, Check, Draw, Measure, Measured, Run, Sample};
-use crate::coefficients::polynomial::{eq214, Term};
+use crate::coefficients::polynomial::eq214;
 use crate::coefficients::symmetry;
+use crate::coefficients::term::Term;
 use crate::coefficients::DynModel;
 use crate::error::Result;
 use crate::frames::normal_plane;

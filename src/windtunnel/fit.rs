@@ -20,7 +20,8 @@
 //! $`\min_z\lVert XNz - (y - Xa_p)\rVert`$ solved as the free fit. The constraints then hold
 //! to rounding whatever the data.
 
-use crate::coefficients::polynomial::{eq214, Term};
+use crate::coefficients::polynomial::eq214;
+use crate::coefficients::term::Term;
 use crate::coefficients::DynModel;
 use crate::error::{Error, Result};
 use faer::linalg::solvers::SolveLstsq;

@@ -5,7 +5,7 @@
 use super::fit::{fit_polynomial, Constraint, Degree, PolyFit, TABLE20_MAP};
 use super::Dataset;
 use crate::coefficients::fitted::{Approach, FittedModel, Symmetry, TWO_D_COMPONENTS};
-use crate::coefficients::polynomial::Term;
+use crate::coefficients::term::Term;
 use crate::coefficients::{CoefficientModel, COMPONENTS};
 use crate::error::Result;
 use serde_json::{json, Value};
