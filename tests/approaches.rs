@@ -890,6 +890,52 @@ fn mean_loads_as_printed_eqs_1_2_207_209() {
     assert!(mean_force_ls_eq2(&at(m.as_ref(), 30.0, 2.0, 30.0)).is_err());
 }
 
+/// The example model with a NaN axial coefficient C_x: only the 3D approach reads it, so
+/// of the mean loads' three pairs only the 3D one has a NaN error.
+#[derive(Debug)]
+struct NanAxial(std::sync::Arc<dyn DynModel>);
+impl CoefficientModel for NanAxial {
+    fn name(&self) -> String {
+        format!("{} with C_x = NaN", self.0.model_name())
+    }
+    fn c_ls<D: Real>(&self, beta: D, theta: D) -> skewwind::Result<Vector6<D>> {
+        let mut v = c_ls(self.0.as_ref(), beta, theta)?;
+        v[0] = c::<D>(f64::NAN);
+        Ok(v)
+    }
+}
+
+/// A NaN error fails the relation checks: `relations.mean_loads_eq207_209` reduces its
+/// three pairs NaN-keeping (`check::max_err`), where `f64::max` kept the finite cosine and 2D
+/// errors and passed the check.
+#[test]
+fn a_nan_error_fails_the_mean_load_relation_check() {
+    use skewwind::audit::{run_check, sample::Sample, Status};
+    use skewwind::formulation::relations::CHECKS;
+    let check = CHECKS
+        .iter()
+        .find(|c| c.id == "relations.mean_loads_eq207_209")
+        .unwrap();
+    let base = load("example").unwrap();
+    let wind = MeanWind::from_degrees(35.0, 2.0, 30.0).unwrap();
+    let good = Sample::with_model(wind, base.clone(), false);
+    let bad = Sample::with_model(wind, std::sync::Arc::new(NanAxial(base)), false);
+    // the same wind on the example model: exact (the 2D, cosine and 3D pairs all evaluated)
+    assert!(!skewwind::formulation::costa2d::band::in_band(&wind));
+    let e = check.at(&good).unwrap().unwrap().printed;
+    assert!(e < 1e-12, "{e}");
+    assert_eq!(
+        run_check(check, std::slice::from_ref(&good), &[]).status,
+        Status::Exact
+    );
+    // the NaN of the 3D pair is kept: an infinite error, a failed check
+    let m = check.at(&bad).unwrap().unwrap();
+    assert_eq!(m.printed, f64::INFINITY);
+    let r = run_check(check, std::slice::from_ref(&bad), &[]);
+    assert_eq!(r.status, Status::Failed, "{:?}", r.errors);
+    assert!(r.errors.is_empty(), "{:?}", r.errors);
+}
+
 /// Relation (a′) at cos β > 0: without the mirror the 3D image is still costa2d while the
 /// turbulence does not flip the side (1 % turbulence, |cos β| ≥ 0.2), and differs by the
 /// mirrored parts, of the size of the force, at an instant when a lateral gust flips it.

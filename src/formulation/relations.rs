@@ -14,7 +14,7 @@ use super::costa3d::COSTA3D;
 use super::normal::{c_lnw, NORMAL};
 use super::scanlan::{from_linearisation, FlutterDerivatives};
 use super::{DynFormulation, Setting};
-use crate::check::{rel_err, Check, Erratum, ErratumKind, Measure, Measured, Run, Sample};
+use crate::check::{max_err, rel_err, Check, Erratum, ErratumKind, Measure, Measured, Run, Sample};
 use crate::error::Result;
 use crate::frames::MeanWind;
 use nalgebra::{Matrix6, Vector6};
@@ -83,12 +83,13 @@ fn check_beta0(s: &Sample) -> Result<Option<Measured>> {
     let mut e: Vec<f64> = l2.a_b.iter().copied().collect();
     e.extend(l2.a_delta.iter());
     e.extend(l2.a_deltadot.iter());
-    let mut worst = rel_err(&p, &e);
+    let mut errors = vec![rel_err(&p, &e)];
     let d2 = from_linearisation(&l2, &st);
     for f in [&NORMAL as &dyn DynFormulation, &COSTA3D, &COSINE] {
-        worst = worst.max(rel_err(&derivatives(f, &st)?.0, &d2.0));
+        errors.push(rel_err(&derivatives(f, &st)?.0, &d2.0));
     }
-    Ok(Some(Measured::printed(worst)))
+    // NaN-keeping: `f64::max` would drop a NaN error and let the check pass
+    Ok(Some(Measured::printed(max_err(errors))))
 }
 
 /// The approaches whose mean loads Sec. 5.5.1 recalls.
@@ -158,10 +159,12 @@ fn check_mean_loads(s: &Sample) -> Result<Option<Measured>> {
             ));
         }
     }
-    let worst = pairs
-        .iter()
-        .map(|(p, e)| rel_err(p.as_slice(), e.as_slice()))
-        .fold(0.0, f64::max);
+    // NaN-keeping: `f64::max` would drop a NaN error and let the check pass
+    let worst = max_err(
+        pairs
+            .iter()
+            .map(|(p, e)| rel_err(p.as_slice(), e.as_slice())),
+    );
     Ok(Some(Measured::printed(worst)))
 }
 
