@@ -28,7 +28,7 @@ if ! git diff --quiet -- src tests; then
   exit 2
 fi
 
-mkdir -p target/mutants/issue target/mutants/shard target/mutants/register
+mkdir -p target/mutants/issue target/mutants/shard target/mutants/register target/mutants/span
 common=(--in-place --baseline=skip --timeout 300 --build-timeout 900 --no-shuffle)
 
 issue() {
@@ -45,6 +45,36 @@ shard() {
     --cargo-arg=--test=consultancy --cargo-arg=--test=golden_register
 }
 
+span() {
+  cargo mutants "${common[@]}" -o target/mutants/span \
+    --file 'src/formulation/**' --file 'src/response/**' --shard 254/450 \
+    --cargo-arg=--test=consultancy --cargo-arg=--test=golden_register \
+    --cargo-arg=--test=response_frames
+}
+
+# The CI sample (.ci/run): every mutant of the consultancy's atan forms of α′ and β′
+# (S2.3.2-6/7; 14 mutants, 12 viable), with tests/consultancy.rs, in a copy of the tree
+# (target/mutants-ci-tree, its own target dir): the checkout is never mutated, even by a
+# killed run. With the baseline (the copy is built from scratch), and it fails below 10 caught
+# (a renamed function would empty the sample).
+ci() {
+  local tree=target/mutants-ci-tree
+  rm -rf "$tree" target/mutants/ci
+  mkdir -p "$tree" target/mutants/ci
+  tar --exclude=./target --exclude=./.git -cf - . | tar -xf - -C "$tree"
+  CARGO_TARGET_DIR="$PWD/target/mutants-ci-target" cargo mutants --in-place -d "$tree" \
+    --timeout 120 --build-timeout 1800 --no-shuffle -o target/mutants/ci \
+    --file src/formulation/consultancy/mod.rs \
+    --re '(alpha_prime_printed|beta_prime_printed)( ->|$)' \
+    --cargo-arg=--test=consultancy
+  local caught
+  caught=$(wc -l < target/mutants/ci/mutants.out/caught.txt)
+  if [ "$caught" -lt 10 ]; then
+    echo "mutants.sh ci: only $caught mutants caught (expected 12): the sample has changed" >&2
+    return 1
+  fi
+}
+
 register() {
   cargo mutants "${common[@]}" -o target/mutants/register \
     --file src/audit/register.rs --shard 3/4 \
@@ -57,13 +87,16 @@ case "${1:-issue}" in
   issue) issue || status=$? ;;
   shard) shard || status=$? ;;
   register) register || status=$? ;;
+  span) span || status=$? ;;
+  ci) ci || status=$? ;;
   all)
     issue || status=$?
     shard || status=$?
     register || status=$?
+    span || status=$?
     ;;
   *)
-    echo "usage: bash scripts/mutants.sh [issue|shard|register|all]" >&2
+    echo "usage: bash scripts/mutants.sh [issue|shard|register|span|ci|all]" >&2
     exit 2
     ;;
 esac
