@@ -217,6 +217,19 @@ fn variants_parse_and_pairs_are_checked() {
         assert!(e.contains("zhu"), "{e}");
     }
     assert!(scanlan_names().contains(&"3dof-costa".to_string()));
+    // one 3-DOF variant per formulation that models the self-excited forces and is not a
+    // variant of another: none for costa2d1d and zhu-p5fix (variants of costa2d and zhu)
+    // nor for the consultancy readings (they neglect the self-excited forces)
+    assert_eq!(
+        scanlan_names(),
+        [
+            "3dof-costa",
+            "3dof-normal",
+            "3dof-costa2d",
+            "3dof-cosine",
+            "3dof-zhu"
+        ]
+    );
     // every formulation supports none; 6dof iff it models the self-excited forces
     for f in formulation::ALL {
         let v = supported_variants(*f);
