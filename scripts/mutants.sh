@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Mutation score of the audit's printed forms and register (issue 30), on fixed samples.
+# Mutation score of the audit's printed forms, register and modules (issue 30), on fixed samples.
 #
 #   bash scripts/mutants.sh issue      # the 29 mutants of the consultancy's α′, β′ and left
 #                                      # T_W′→W printed forms (the 16 missed of issue 30)
 #   bash scripts/mutants.sh shard      # shard 2/30 (0-based) of the issue's three files (55 mutants)
 #   bash scripts/mutants.sh register   # shard 3/4 of src/audit/register.rs (14 mutants)
-#   bash scripts/mutants.sh all        # the three, one after the other
+#   bash scripts/mutants.sh span       # shard 254/450 of src/formulation/** and src/response/**
+#                                      # (25 mutants: response/variant.rs, consultancy/checks.rs)
+#   bash scripts/mutants.sh ci         # the CI sample: the 14 mutants of α′ and β′, in a copy
+#   bash scripts/mutants.sh all        # all five, one after the other
 #
 # Results: target/mutants/<sample>/mutants.out/ (caught.txt, missed.txt, unviable.txt, timeout.txt).
 # The figures and each missed mutant are on derivations/audit-method.md ("Mutation score").
@@ -13,13 +16,19 @@
 # Each sample runs only the test files that own the mutated code (`--cargo-arg=--test=…`):
 # a mutant caught by a subset of the suite is caught by the whole suite, so the score is a
 # lower bound of the whole suite's. The whole suite would rebuild ~50 test binaries per
-# mutant, about 10 min each on two cores; the owning files take 30–60 s a mutant.
+# mutant, about 10 min each on two cores; the owning files take 20 s – 3 min a mutant
+# (3 min for `span` on two cores shared at a load of 8–12).
 #
-# Not run in CI: the smallest sample takes about 20 min on two cores. Needs cargo-mutants
-# (`cargo install cargo-mutants --locked`; measured with 27.1.0). It mutates the tree in place
-# (`--in-place`, one job: the equivalent of `--jobs 1`, and it reuses ./target), so run it in
-# a clean checkout or worktree, never one being edited. `--baseline=skip`: the owning tests
-# must pass on the unmutated tree first (run them); the time-outs are then fixed.
+# CI (.ci/run) runs `ci` only; the others take 8–30 min on two cores and stay a script.
+# Needs cargo-mutants (`cargo install cargo-mutants --locked --version 27.1.0`). `issue`,
+# `shard`, `register` and `span` mutate this tree in place (`--in-place`, one job: the
+# equivalent of `--jobs 1`, and they reuse ./target), so run them in a clean checkout or
+# worktree, never one being edited. `--baseline=skip`: the owning tests must pass on the
+# unmutated tree first (run them); the time-outs are then fixed. `ci` mutates a copy
+# (target/mutants-ci-tree, built in target/mutants-ci-target) with a baseline run, and
+# leaves this tree untouched even when interrupted. A caught mutant can make a property
+# test write tests/<file>.proptest-regressions: delete it after a run (it records a mutant,
+# not a bug).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -62,11 +71,16 @@ ci() {
   rm -rf "$tree" target/mutants/ci
   mkdir -p "$tree" target/mutants/ci
   tar --exclude=./target --exclude=./.git -cf - . | tar -xf - -C "$tree"
+  # (called as `ci || status=$?`, where `set -e` does not apply: keep cargo-mutants' status)
+  local rc=0
   CARGO_TARGET_DIR="$PWD/target/mutants-ci-target" cargo mutants --in-place -d "$tree" \
     --timeout 120 --build-timeout 1800 --no-shuffle -o target/mutants/ci \
     --file src/formulation/consultancy/mod.rs \
     --re '(alpha_prime_printed|beta_prime_printed)( ->|$)' \
-    --cargo-arg=--test=consultancy
+    --cargo-arg=--test=consultancy || rc=$?
+  if [ "$rc" -ne 0 ]; then
+    return "$rc"
+  fi
   local caught
   caught=$(wc -l < target/mutants/ci/mutants.out/caught.txt)
   if [ "$caught" -lt 10 ]; then
@@ -94,6 +108,7 @@ case "${1:-issue}" in
     shard || status=$?
     register || status=$?
     span || status=$?
+    ci || status=$?
     ;;
   *)
     echo "usage: bash scripts/mutants.sh [issue|shard|register|span|ci|all]" >&2
