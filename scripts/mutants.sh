@@ -71,6 +71,19 @@ ci() {
   rm -rf "$tree" target/mutants/ci
   mkdir -p "$tree" target/mutants/ci
   tar --exclude=./target --exclude=./.git -cf - . | tar -xf - -C "$tree"
+  # seed the copy's target dir with the dependencies this checkout has already built at the
+  # test profile (CI's `cargo test` step), so only the crate itself is rebuilt there; the
+  # crate's own artifacts and test binaries are left out (they are rebuilt from the copy)
+  local seed="$PWD/target/mutants-ci-target/debug"
+  if [ -d target/debug/deps ] && [ ! -d "$seed" ]; then
+    local excl=(--exclude='incremental' --exclude='deps/skewwind*' --exclude='deps/libskewwind*'
+      --exclude='.fingerprint/skewwind*' --exclude='build/skewwind*')
+    for t in tests/*.rs benches/*.rs examples/*.rs; do
+      excl+=(--exclude="deps/$(basename "$t" .rs)-*" --exclude="deps/lib$(basename "$t" .rs)-*")
+    done
+    mkdir -p "$seed"
+    tar -C target/debug "${excl[@]}" -cf - . | tar -xf - -C "$seed"
+  fi
   # (called as `ci || status=$?`, where `set -e` does not apply: keep cargo-mutants' status)
   local rc=0
   CARGO_TARGET_DIR="$PWD/target/mutants-ci-target" cargo mutants --in-place -d "$tree" \
