@@ -330,7 +330,12 @@ pub const FD_BISECTIONS: usize = 16;
 /// $`T(\lambda_0)x = 0`$), first-order in the increments otherwise; O(n²) per root, against
 /// O(n³) per step of the full refinement. `None` where the scalar iteration leaves the table
 /// or does not settle (the root is then refined in full).
-fn screen_root(run: &ModalMatrices, hydro: &ModalHydro, lambda0: c64, x: &[c64]) -> Option<c64> {
+pub fn screen_root(
+    run: &ModalMatrices,
+    hydro: &ModalHydro,
+    lambda0: c64,
+    x: &[c64],
+) -> Option<c64> {
     let n = run.n();
     let quad = |a: &Mat<f64>| -> c64 {
         (0..n)

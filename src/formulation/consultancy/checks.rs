@@ -186,7 +186,7 @@ fn reading_angle<D: Real>(s: &Setting, r: Reading, a: &Vector3<D>, alpha: bool) 
 }
 
 /// The predicted printed − exact difference of S2.3.2-6's α′ under reading `r`, flattened
-/// as by [`value_and_jacobian`] (`[value, ∂u, ∂v, ∂w]`): the value is the mean angle on both
+/// as by `value_and_jacobian` (`[value, ∂u, ∂v, ∂w]`): the value is the mean angle on both
 /// sides; the exact increment is $`dα_R = J_{R,00}\,w/U + J_{R,01}\,v/(U\cos\theta)`$ (Costa's
 /// $`d\theta = w/U`$, $`d\beta = v/(U\cos\theta)`$, eqs 80–81, through the closed-form
 /// [`Reading::jacobian_closed`]), the printed one $`w/U`$.
@@ -205,7 +205,7 @@ pub fn beta_prime_difference(s: &Setting) -> [f64; 4] {
 }
 
 /// The predicted printed − exact difference of S2.3.2-12 (either printed form), flattened as
-/// [`value_and_jacobian`] of the row-major 3 × 3 matrix: both forms are
+/// `value_and_jacobian` of the row-major 3 × 3 matrix: both forms are
 /// $`I + [(0, -w/U, v/U)]_\times`$ to first order, the exact one (eq 82) has the roll
 /// $`v\tan\theta/U`$ about $`X_W`$, so only $`\partial_v`$ of (2,3) (+tan θ/U) and of (3,2)
 /// (−tan θ/U) differ.
@@ -218,7 +218,7 @@ pub fn t_wp_w_difference(s: &Setting) -> [f64; 36] {
 }
 
 /// The predicted printed − exact difference of S2.3.2-8/-9 in W′, flattened as
-/// [`value_and_jacobian`]: only $`\partial_v`$, $`q\,\partial_\beta C_k\,(1 - \sec\theta)/U`$ with
+/// `value_and_jacobian`: only $`\partial_v`$, $`q\,\partial_\beta C_k\,(1 - \sec\theta)/U`$ with
 /// $`q = \tfrac12\rho U^2`$ and the jet of [`c_fm_jet`].
 pub fn f_wp_difference(s: &Setting, j: &CfJet) -> [f64; 24] {
     let u = s.wind.u();
