@@ -26,6 +26,28 @@ use std::sync::Arc;
 
 const MODES: usize = 40;
 
+/// costa3d with `6dof` on `model`: the runs of this file.
+fn aero_of(model: &dyn coefficients::DynModel) -> Aero<'_> {
+    Aero {
+        formulation: formulation::by_id("costa3d").unwrap(),
+        model,
+        section: Section::default(),
+        variant: Variant::Full6,
+    }
+}
+
+/// The shipped database, frequency-dependent (the default `--hydro`).
+fn shipped_fd() -> HydroModel {
+    skewwind::response::hydro::parse_hydro(
+        "frequency-dependent",
+        0.0,
+        1.0,
+        1025.0,
+        skewwind::response::hydro::SHIPPED,
+    )
+    .unwrap()
+}
+
 fn mat_json(m: &Matrix6<f64>) -> String {
     let rows: Vec<String> = (0..6)
         .map(|i| {
@@ -88,12 +110,7 @@ fn max_rel(a: &[[f64; 6]], b: &[[f64; 6]]) -> f64 {
 
 fn run(base: &BridgeBase, hm: &HydroModel, dir: f64, allow: bool) -> response::DirectionResult {
     let model = coefficients::load("bjornafjord-constrained").unwrap();
-    let aero = Aero {
-        formulation: formulation::by_id("costa3d").unwrap(),
-        model: model.as_ref(),
-        section: Section::default(),
-        variant: Variant::Full6,
-    };
+    let aero = aero_of(model.as_ref());
     let p = base.problem_with(hm).unwrap();
     response::run_direction(&p, &aero, &cfg(allow), dir).unwrap()
 }
@@ -212,12 +229,7 @@ fn radiation_damping_at_the_torsional_frequency_stabilises_the_run_and_elsewhere
     );
     // refused without --allow-unstable, with a critical speed below 33.4 m/s
     let model = coefficients::load("bjornafjord-constrained").unwrap();
-    let aero = Aero {
-        formulation: formulation::by_id("costa3d").unwrap(),
-        model: model.as_ref(),
-        section: Section::default(),
-        variant: Variant::Full6,
-    };
+    let aero = aero_of(model.as_ref());
     let p = base_fd.problem_with(&fd_lo).unwrap();
     let e = response::run_direction(&p, &aero, &cfg(false), 280.0).unwrap_err();
     let c = r_lo.stability.critical.expect("a critical speed");
@@ -234,24 +246,12 @@ fn radiation_damping_at_the_torsional_frequency_stabilises_the_run_and_elsewhere
 /// in both).
 #[test]
 fn the_screened_p_k_finds_the_same_least_damped_root_as_refining_every_candidate() {
-    let hm = skewwind::response::hydro::parse_hydro(
-        "frequency-dependent",
-        0.0,
-        1.0,
-        1025.0,
-        skewwind::response::hydro::SHIPPED,
-    )
-    .unwrap();
+    let hm = shipped_fd();
     let base = BridgeBase::with_hydro(MODES, &hm).unwrap();
     let p = base.problem_with(&hm).unwrap();
     let h = p.hydro.as_deref().expect("frequency-dependent problem");
     let model = coefficients::load("bjornafjord-constrained").unwrap();
-    let aero = Aero {
-        formulation: formulation::by_id("costa3d").unwrap(),
-        model: model.as_ref(),
-        section: Section::default(),
-        variant: Variant::Full6,
-    };
+    let aero = aero_of(model.as_ref());
     let mut skipped = 0;
     for dir in [280.0, 100.0, 340.0, 10.0] {
         let bg = skewwind::wind::cardinal_to_beta_g(dir).unwrap();
@@ -294,12 +294,7 @@ fn the_frequency_dependent_stability_search_finds_the_constant_models_critical_s
     use skewwind::modal::{SearchOptions, Stability};
     use skewwind::stability::direction::analyse_direction;
     let model = coefficients::load("bjornafjord-constrained").unwrap();
-    let aero = Aero {
-        formulation: formulation::by_id("costa3d").unwrap(),
-        model: model.as_ref(),
-        section: Section::default(),
-        variant: Variant::Full6,
-    };
+    let aero = aero_of(model.as_ref());
     let opt = SearchOptions {
         u_max: 60.0,
         du: 1.0,
@@ -401,23 +396,11 @@ fn a_root_leaving_the_table_is_judged_on_the_start_system_and_counted() {
 /// hydrodynamics (never extrapolated), each with its reason; the others are.
 #[test]
 fn table_9_rows_beyond_the_database_are_not_run_and_say_why() {
-    let hm = skewwind::response::hydro::parse_hydro(
-        "frequency-dependent",
-        0.0,
-        1.0,
-        1025.0,
-        skewwind::response::hydro::SHIPPED,
-    )
-    .unwrap();
+    let hm = shipped_fd();
     let base = BridgeBase::with_hydro(4, &hm).unwrap();
     let p = base.problem_with(&hm).unwrap();
     let model = coefficients::load("bjornafjord-constrained").unwrap();
-    let aero = Aero {
-        formulation: formulation::by_id("costa3d").unwrap(),
-        model: model.as_ref(),
-        section: Section::default(),
-        variant: Variant::Full6,
-    };
+    let aero = aero_of(model.as_ref());
     let rows =
         response::sensitivity::run(9, &p, &aero, &cfg(true), Weights::Author, &|_, _| {}).unwrap();
     assert_eq!(rows.len(), 6);
