@@ -234,6 +234,20 @@ pub fn build_equal_area(
     grid::equal_area(&cfg.grid.f, &env, n, backbone, weights)
 }
 
+/// [`build_equal_area`] with the grid options of `a` (--bins, --base-bins, --fmin, --fmax,
+/// --backbone, --weights).
+fn equal_area_of(a: &ResponseArgs, problem: &ResponseProblem) -> Result<FrequencyGrid> {
+    build_equal_area(
+        problem,
+        a.bins,
+        a.base_bins,
+        a.fmin,
+        a.fmax,
+        a.backbone,
+        a.weights,
+    )
+}
+
 fn make_grid(a: &ResponseArgs, problem: &ResponseProblem) -> Result<FrequencyGrid> {
     if let Some(p) = &a.grid_file {
         let text = std::fs::read_to_string(p).map_err(|e| Error::Io {
@@ -253,15 +267,7 @@ fn make_grid(a: &ResponseArgs, problem: &ResponseProblem) -> Result<FrequencyGri
                     a.weights,
                 )
             } else {
-                build_equal_area(
-                    problem,
-                    a.bins,
-                    a.base_bins,
-                    a.fmin,
-                    a.fmax,
-                    a.backbone,
-                    a.weights,
-                )
+                equal_area_of(a, problem)
             }
         }
     }
@@ -520,15 +526,7 @@ fn run_inner(a: ResponseArgs) -> Result<String> {
     if let Some(p) = &a.write_grid {
         let base = BridgeBase::with_hydro(a.modes, &hm)?;
         let problem = base.problem_with_damping(&hm, extra)?;
-        let g = build_equal_area(
-            &problem,
-            a.bins,
-            a.base_bins,
-            a.fmin,
-            a.fmax,
-            a.backbone,
-            a.weights,
-        )?;
+        let g = equal_area_of(&a, &problem)?;
         write(Path::new(p), &g.to_csv())?;
         return Ok(format!("wrote {p}: {}\n", g.label));
     }
